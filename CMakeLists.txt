@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(pdmls VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the studies are benchmarks, a Debug build would mislead.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(PDMLS_NATIVE "Compile for the host CPU (-march=native)" ON)
+option(PDMLS_BUILD_TESTS "Build the unit tests" ON)
+option(PDMLS_BUILD_BENCH "Build the Google Benchmark suites" ON)
+
+# -ffp-contract=off: no fused multiply-add contraction, so results do not depend on
+# the instruction set (reference data and the LAMMPS comparison stay bitwise stable).
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+if(PDMLS_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(nanoflann REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(fmt REQUIRED)
+
+add_subdirectory(lib)
+
+# Every folder under studies/, tools/ and reference/ with a CMakeLists.txt is one part:
+# adding a study does not touch this file.
+foreach(area studies tools reference)
+  file(GLOB parts LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/${area}/*)
+  list(SORT parts)
+  foreach(part ${parts})
+    if(IS_DIRECTORY ${part} AND EXISTS ${part}/CMakeLists.txt)
+      add_subdirectory(${part})
+    endif()
+  endforeach()
+endforeach()
+
+if(PDMLS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PDMLS_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,14 @@
+# The library: headers under include/pdmls/<part>/, sources under src/<part>/.
+file(GLOB_RECURSE PDMLS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+
+set(PDMLS_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp)
+add_custom_target(pdmls_git_version
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${PDMLS_VERSION_CPP}
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_version.cmake
+  BYPRODUCTS ${PDMLS_VERSION_CPP}
+  COMMENT "Recording the git version for provenance headers")
+
+add_library(pdmls STATIC ${PDMLS_SOURCES} ${PDMLS_VERSION_CPP})
+add_dependencies(pdmls pdmls_git_version)
+target_include_directories(pdmls PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(pdmls PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nanoflann::nanoflann fmt::fmt)

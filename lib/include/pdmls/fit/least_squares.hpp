@@ -1,0 +1,54 @@
+#pragma once
+/// @file
+/// Global (or windowed) polynomial least squares, paper Eqs. 13-17, by two solvers.
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "pdmls/core/types.hpp"
+#include "pdmls/fit/basis.hpp"
+#include "pdmls/fit/status.hpp"
+
+namespace pdmls {
+
+enum class LsSolver {
+  normal_equations,  ///< the paper's X a = U (Eq. 16) on raw monomials, solved by LU
+  mapped_qr,         ///< nodes mapped to [-1, 1]^Dim, Legendre basis, column-pivoted QR
+};
+/// "normal-equations" or "mapped-qr"; parse throws Error(input) naming the valid names.
+[[nodiscard]] const char* to_string(LsSolver solver) noexcept;
+[[nodiscard]] LsSolver parse_ls_solver(const std::string& name);
+
+/// One polynomial of total degree k fitted to all the given nodes. The fit is linear in the
+/// nodal values, so `shape_functions(x)` gives phi with u^h(x) = phi . u: a time history is
+/// fitted with one dot product per step.
+template <int Dim>
+class LeastSquaresFit {
+ public:
+  /// Throws Error(input) if there are fewer nodes than basis terms or degree < 0.
+  LeastSquaresFit(const Points<Dim>& nodes, int degree, LsSolver solver, double max_condition = 1e14);
+
+  [[nodiscard]] int degree() const noexcept { return basis_.degree(); }
+  [[nodiscard]] LsSolver solver() const noexcept { return solver_; }
+  /// Condition number (2-norm) of the matrix the solver works on:
+  /// X = V^T V for normal equations, the (mapped) Vandermonde V for QR.
+  [[nodiscard]] double condition() const noexcept { return condition_; }
+  /// ok, or singular / ill_conditioned (condition above max_condition or numerically rank deficient).
+  [[nodiscard]] FitStatus status() const noexcept { return status_; }
+
+  /// phi(x) (one entry per node, in node order). Throws Error(numerics) if status != ok.
+  [[nodiscard]] Eigen::VectorXd shape_functions(const Vec<Dim>& x) const;
+  /// u^h(x) for nodal values u. Throws Error(numerics) if status != ok.
+  [[nodiscard]] double evaluate(const Vec<Dim>& x, const Eigen::VectorXd& values) const;
+
+ private:
+  PolynomialBasis<Dim> basis_;
+  LsSolver solver_;
+  Vec<Dim> centre_, half_width_;  ///< the map to [-1, 1]^Dim (mapped_qr only)
+  Eigen::MatrixXd pinv_;          ///< m x N: coefficients = pinv_ * u
+  double condition_ = 0.0;
+  FitStatus status_ = FitStatus::ok;
+};
+
+}  // namespace pdmls

@@ -1,0 +1,44 @@
+#include "pdmls/geometry/lattice.hpp"
+
+#include "pdmls/core/error.hpp"
+
+namespace pdmls {
+
+template <int Dim>
+Points<Dim> lattice_points(const Vec<Dim>& first, double dx, const std::array<int, Dim>& counts) {
+  require(dx > 0.0, "lattice_points: spacing dx must be positive, got {}", dx);
+  std::size_t total = 1;
+  for (int d = 0; d < Dim; ++d) {
+    require(counts[d] > 0, "lattice_points: count along axis {} must be positive, got {}", d, counts[d]);
+    total *= static_cast<std::size_t>(counts[d]);
+  }
+  Points<Dim> points;
+  points.reserve(total);
+  std::array<int, Dim> i{};
+  for (std::size_t k = 0; k < total; ++k) {
+    Vec<Dim> p;
+    for (int d = 0; d < Dim; ++d) p[d] = first[d] + i[d] * dx;
+    points.push_back(p);
+    for (int d = 0; d < Dim; ++d) {  // odometer increment, axis 0 fastest
+      if (++i[d] < counts[d]) break;
+      i[d] = 0;
+    }
+  }
+  return points;
+}
+
+template <int Dim>
+Points<Dim> centred_lattice_points(double dx, const std::array<int, Dim>& counts) {
+  Vec<Dim> first;
+  for (int d = 0; d < Dim; ++d) first[d] = -0.5 * counts[d] * dx + 0.5 * dx;
+  return lattice_points<Dim>(first, dx, counts);
+}
+
+template Points<1> lattice_points<1>(const Vec<1>&, double, const std::array<int, 1>&);
+template Points<2> lattice_points<2>(const Vec<2>&, double, const std::array<int, 2>&);
+template Points<3> lattice_points<3>(const Vec<3>&, double, const std::array<int, 3>&);
+template Points<1> centred_lattice_points<1>(double, const std::array<int, 1>&);
+template Points<2> centred_lattice_points<2>(double, const std::array<int, 2>&);
+template Points<3> centred_lattice_points<3>(double, const std::array<int, 3>&);
+
+}  // namespace pdmls
