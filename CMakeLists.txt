@@ -19,6 +19,8 @@ option(PDMLS_BUILD_BENCH "Build the Google Benchmark suites" ON)
 # -ffp-contract=off: no fused multiply-add contraction, so results do not depend on
 # the instruction set (reference data and the LAMMPS comparison stay bitwise stable).
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+# GCC 12 reports false positives from inlined AVX-512 intrinsics inside Eigen.
+add_compile_options(-Wno-maybe-uninitialized)
 if(PDMLS_NATIVE)
   add_compile_options(-march=native)
 endif()

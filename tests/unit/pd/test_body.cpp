@@ -1,0 +1,216 @@
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "pdmls/core/error.hpp"
+#include "pdmls/geometry/lattice.hpp"
+#include "pdmls/pd/body.hpp"
+#include "pdmls/pd/material.hpp"
+
+namespace pdmls {
+namespace {
+
+constexpr double kE = 200e9, kRho = 7850.0;
+
+// The paper's rod: 1000 real points, 3 fictitious (fixed) points at -dx/2, -3dx/2, -5dx/2.
+BodySetup<1> rod_setup(bool surface_correction, int real = 1000) {
+  const double dx = 1e-3, area = dx * dx, delta = 3.015 * dx;
+  BodySetup<1> s;
+  s.points = lattice_points<1>(Vec<1>(-2.5 * dx), dx, {real + 3});
+  s.volumes.assign(s.points.size(), area * dx);
+  s.spacing = dx;
+  s.horizon = delta;
+  s.micromodulus = micromodulus<1>(kE, delta, area);
+  s.density = kRho;
+  s.youngs_modulus = kE;
+  s.surface_correction = surface_correction;
+  s.fixed.assign(s.points.size(), 0);
+  for (int i = 0; i < 3; ++i) s.fixed[i] = 1;
+  return s;
+}
+
+BodySetup<2> plate_setup(bool surface_correction) {
+  const double dx = 0.01, delta = 3.015 * dx;
+  BodySetup<2> s;
+  s.points = centred_lattice_points<2>(dx, {100, 50});
+  s.volumes.assign(s.points.size(), dx * dx * dx);
+  s.spacing = dx;
+  s.horizon = delta;
+  s.micromodulus = micromodulus<2>(kE, delta, dx);
+  s.density = kRho;
+  s.youngs_modulus = kE;
+  s.surface_correction = surface_correction;
+  return s;
+}
+
+template <int Dim>
+Dofs uniaxial(const Body<Dim>& body, int axis, double eps) {
+  Dofs u = Dofs::Zero(body.dofs());
+  for (int i = 0; i < body.size(); ++i) u[Dim * i + axis] = eps * body.points()[i][axis];
+  return u;
+}
+
+TEST(Material, MicromodulusOfTheRodMatchesTheBook) {
+  EXPECT_NEAR(micromodulus<1>(kE, 3.015e-3, 1e-6) / 4.40033e22, 1.0, 1e-6);
+  EXPECT_NEAR(partial_volume_factor(3e-3, 3.015e-3, 0.5e-3), 0.515, 1e-12);
+  EXPECT_EQ(partial_volume_factor(2e-3, 3.015e-3, 0.5e-3), 1.0);
+  EXPECT_THROW((void)micromodulus<2>(kE, -1.0, 0.01), Error);
+}
+
+TEST(Body, RodSurfaceFactorsMatchTheBook) {
+  const Body<1> rod(rod_setup(true));
+  const auto& g = rod.surface_factors();
+  EXPECT_NEAR(g[500][0], 1.0000248, 2e-7);  // interior
+  const int last = rod.size() - 1;
+  EXPECT_NEAR(g[last][0], 2.000, 2e-3);
+  EXPECT_NEAR(g[last - 1][0], 1.639, 2e-3);
+  EXPECT_NEAR(g[last - 2][0], 1.205, 2e-3);
+}
+
+TEST(Body, RodBulkEnergyIsClassicalWithTheSurfaceCorrection) {
+  const Body<1> rod(rod_setup(true));
+  const Body<1> raw(rod_setup(false));
+  const double eps = 1e-3, classical = 0.5 * kE * eps * eps;
+  const Eigen::VectorXd w = rod.strain_energy_density(uniaxial(rod, 0, eps));
+  const Eigen::VectorXd w_raw = raw.strain_energy_density(uniaxial(raw, 0, eps));
+  // Points whose bonds all reach points of the same (bulk) factor: exact.
+  for (int i = 10; i < rod.size() - 7; ++i) EXPECT_NEAR(w[i] / classical, 1.0, 1e-12) << "point " << i;
+  // Without the correction the bulk is 1/1.0000248 of classical and the free end about half.
+  EXPECT_NEAR(w_raw[500] / classical, 1.0 / 1.0000248, 2e-7);
+  EXPECT_LT(w_raw[rod.size() - 1] / classical, 0.55);
+  // The three surface points (incomplete families) come much closer to classical ...
+  for (int i = rod.size() - 3; i < rod.size(); ++i)
+    EXPECT_LT(std::abs(w[i] / classical - 1.0), 0.5 * std::abs(w_raw[i] / classical - 1.0)) << "point " << i;
+  // ... but the averaged factors (g_i + g_j)/2 over-stiffen the full-family points just
+  // inside them (bonds to surface points with g up to 2): a known artefact of the book's
+  // scheme, measured here at +1.7%, +7.7% and +16.7%.
+  EXPECT_NEAR(w[rod.size() - 6] / classical, 1.0174, 1e-3);
+  EXPECT_NEAR(w[rod.size() - 5] / classical, 1.0769, 1e-3);
+  EXPECT_NEAR(w[rod.size() - 4] / classical, 1.1666, 1e-3);
+}
+
+TEST(Body, PlateBulkEnergyIsClassicalPlaneStress) {
+  const Body<2> plate(plate_setup(true));
+  const double eps = 1e-3;
+  const double classical = uniaxial_strain_energy_density<2>(kE, eps);
+  EXPECT_NEAR(classical, 9.0 / 16.0 * kE * eps * eps, 1e-6);
+  for (int axis = 0; axis < 2; ++axis) {
+    const Eigen::VectorXd w = plate.strain_energy_density(uniaxial(plate, axis, eps));
+    for (int i = 0; i < plate.size(); ++i) {
+      const auto& x = plate.points()[i];
+      if (std::abs(x[0]) < 0.5 - 0.065 && std::abs(x[1]) < 0.25 - 0.065) {  // two horizons from the edges
+        ASSERT_NEAR(w[i] / classical, 1.0, 1e-12) << "axis " << axis << " point " << i;
+      }
+    }
+  }
+  // Without the correction the bulk is ~16% too stiff in energy terms of the lattice sum.
+  const Body<2> raw(plate_setup(false));
+  const Eigen::VectorXd w_raw = raw.strain_energy_density(uniaxial(raw, 0, eps));
+  const int centre = 25 * 100 + 50;
+  EXPECT_NEAR(plate.surface_factors()[centre][0], classical / w_raw[centre], 1e-12);
+  EXPECT_GT(plate.surface_factors()[centre][0], 1.1);
+  EXPECT_LT(plate.surface_factors()[centre][0], 1.2);
+}
+
+TEST(Body, PlateFamiliesHave28BulkNeighbours) {
+  const Body<2> plate(plate_setup(false));
+  const int centre = 25 * 100 + 50;
+  EXPECT_EQ(plate.bond_begin(centre + 1) - plate.bond_begin(centre), 28);
+  // Corner: 3 along each edge and (1,1), (1,2), (2,1), (2,2).
+  EXPECT_EQ(plate.bond_begin(1) - plate.bond_begin(0), 10);
+}
+
+TEST(Body, InternalForcesConserveMomentumAndAreAntisymmetric) {
+  const Body<2> plate(plate_setup(true));
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 1e-5);
+  Dofs u(plate.dofs());
+  for (auto& x : u) x = noise(rng);
+  Dofs f;
+  plate.forces(u, f);
+  Vec<2> total = Vec<2>::Zero(), scale = Vec<2>::Zero();
+  for (int i = 0; i < plate.size(); ++i) {
+    total += plate.volumes()[i] * f.segment<2>(2 * i);
+    scale += plate.volumes()[i] * f.segment<2>(2 * i).cwiseAbs();
+  }
+  EXPECT_LT(total.norm(), 1e-12 * scale.norm());
+
+  // Pairwise: on a two-point body, V_i f_i = -V_j f_j exactly.
+  BodySetup<2> two = plate_setup(false);
+  two.points = {Vec<2>(0.0, 0.0), Vec<2>(0.006, 0.008)};
+  two.volumes = {1e-6, 3e-6};
+  const Body<2> pair(two);
+  Dofs u2(4);
+  u2 << 1e-5, -2e-5, 3e-6, 4e-5;
+  pair.forces(u2, f);
+  EXPECT_NEAR(1e-6 * f[0], -3e-6 * f[2], 1e-12 * std::abs(1e-6 * f[0]));
+  EXPECT_NEAR(1e-6 * f[1], -3e-6 * f[3], 1e-12 * std::abs(1e-6 * f[1]));
+  // Force along the deformed bond, magnitude c s V_j with fac = 1 (length 0.01 < delta - dx/2).
+  const Vec<2> y = Vec<2>(0.006, 0.008) + Vec<2>(3e-6 - 1e-5, 4e-5 + 2e-5);
+  const double s = (y.norm() - 0.01) / 0.01;
+  const Vec<2> expected = two.micromodulus * s * 3e-6 * y / y.norm();
+  EXPECT_NEAR((f.segment<2>(0) - expected).norm(), 0.0, 1e-12 * expected.norm());
+}
+
+TEST(Body, StableTimeStepMatchesTheFormula) {
+  const Body<1> rod(rod_setup(false));
+  const double dx = 1e-3, c = micromodulus<1>(kE, 3.015e-3, 1e-6), v = 1e-9;
+  // Interior family: bonds at dx, 2dx (fac 1) and 3dx (fac 0.515), on both sides.
+  const double sum = c * v * (2.0 / dx + 2.0 / (2.0 * dx) + 2.0 * 0.515 / (3.0 * dx));
+  EXPECT_NEAR(rod.stable_time_step() / std::sqrt(2.0 * kRho / sum), 1.0, 1e-12);
+  // The paper's dt = 1.95e-7 s is stable; with the surface correction too.
+  EXPECT_GT(rod.stable_time_step(), 1.95e-7);
+  EXPECT_GT(Body<1>(rod_setup(true)).stable_time_step(), 1.95e-7);
+}
+
+TEST(Body, FixedPointsFeelNoForce) {
+  const Body<1> rod(rod_setup(true));
+  Dofs u = uniaxial(rod, 0, 1e-3), f;
+  rod.forces(u, f);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(f[i], 0.0);
+  EXPECT_NE(f[3], 0.0);
+}
+
+TEST(Body, BondsBreakBeyondTheCriticalStretchAndDamageFollows) {
+  BodySetup<1> s = rod_setup(false, 20);
+  s.fixed.clear();
+  s.critical_stretch = 0.01;
+  Body<1> rod(s);
+  EXPECT_TRUE(rod.breakable());
+  Dofs u = Dofs::Zero(rod.dofs());
+  EXPECT_EQ(rod.break_bonds(u), 0);
+  EXPECT_EQ(rod.damage().maxCoeff(), 0.0);
+  // Open a gap of 0.1 dx between points 11 and 12: bonds crossing it stretch by 0.1, 0.05, 0.033 > s0.
+  for (int i = 12; i < rod.size(); ++i) u[i] = 1e-4;
+  const int broken = rod.break_bonds(u);
+  EXPECT_EQ(broken, 2 * (1 + 2 + 3));  // 6 pairs, both directions
+  const Eigen::VectorXd d = rod.damage();
+  EXPECT_GT(d[11], 0.4);
+  EXPECT_EQ(d[2], 0.0);
+  // Broken bonds carry no force: pulling the two halves apart further changes nothing at 11.
+  Dofs f1, f2;
+  rod.forces(u, f1);
+  for (int i = 12; i < rod.size(); ++i) u[i] = 5e-4;
+  rod.forces(u, f2);
+  EXPECT_EQ(f1[11], f2[11]);
+  EXPECT_EQ(rod.break_bonds(u), 0);  // irreversible, nothing new
+}
+
+TEST(Body, RejectsBadSetups) {
+  auto s = rod_setup(true);
+  s.horizon = 0.0;
+  EXPECT_THROW(Body<1>{s}, Error);
+  s = rod_setup(true);
+  s.volumes.pop_back();
+  EXPECT_THROW(Body<1>{s}, Error);
+  s = rod_setup(true);
+  s.points[5] = s.points[4];
+  EXPECT_THROW(Body<1>{s}, Error);
+  s = rod_setup(true);
+  s.horizon = 0.5e-3;  // no point has a neighbour
+  EXPECT_THROW(Body<1>{s}, Error);
+}
+
+}  // namespace
+}  // namespace pdmls
