@@ -1,11 +1,59 @@
-# pdmls front door (provisional: grows with the studies)
+# pdmls: the front door.
+#   make deps         install the Debian packages the project needs (idempotent)
+#   make build        configure and build everything into build/ (executables in build/bin/)
+#   make test         build, then run the unit tests (ctest) and the checks (pytest)
+#   make all-figures  build, run every study, draw every figure, regenerate reports/REPORT.md
+#   make <study>      one study and its figures (e.g. make rod_vibration)
+#   make clean        remove build/ and the generated data under reports/data/
+
 BUILD ?= build
-JOBS ?= 2
-.PHONY: build test clean
-build:
+BIN   := $(BUILD)/bin
+JOBS  ?= 2
+PY    := /usr/bin/python3
+SUDO  := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+# One list of every Debian package the build, the tests and the figures need.
+DEB_PACKAGES := cmake make g++ git pkg-config libeigen3-dev libsundials-dev libcli11-dev \
+  libnanoflann-dev libfmt-dev libgtest-dev libbenchmark-dev gnuplot-nox lammps openmpi-bin \
+  python3-numpy python3-scipy python3-pytest
+
+FIGURES :=
+STUDIES :=
+include $(sort $(wildcard mk/*.mk))
+
+.PHONY: deps build test all-figures figures clean $(STUDIES) $(addsuffix -figures,$(STUDIES))
+
+deps:
+	@missing=""; for p in $(DEB_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "make deps: installing$$missing"; \
+	  $(SUDO) apt-get update && \
+	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $$missing; \
+	else echo "make deps: all $(words $(DEB_PACKAGES)) Debian packages are installed"; fi
+
+build: deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(BUILD) -j $(JOBS)
+
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	$(PY) -m pytest -q tests/checks
+
+# Build first, then a second make pass in which the binaries are plain files: a CSV is
+# rebuilt only when its binary (or scene file) is newer, a figure only when its script or CSVs are.
+all-figures: build
+	@start=$$(date +%s); $(MAKE) --no-print-directory figures; \
+	echo "all-figures: $$(( $$(date +%s) - start )) s after the build"
+
+figures: $(FIGURES) reports/REPORT.md
+
+$(STUDIES): build
+	$(MAKE) --no-print-directory $@-figures
+
+reports/REPORT.md: reports/make_report.py $(FIGURES) $(wildcard reports/*/report_section.py)
+	$(PY) reports/make_report.py --out $@
+
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) reports/data

@@ -22,6 +22,7 @@ std::vector<std::pair<std::string, std::string>> option_pairs(const CLI::App& ap
       return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
     };
     std::string value = trim(line.substr(eq + 1));
+    for (std::size_t pos; (pos = value.find(", ")) != std::string::npos;) value.erase(pos + 1, 1);
     for (char& ch : value)  // provenance is one header line of space-separated pairs
       if (ch == ' ' || ch == ',') ch = ';';
     value.erase(std::remove(value.begin(), value.end(), '"'), value.end());

@@ -133,8 +133,12 @@ void Body<Dim>::forces_impl(const Dofs& u, Dofs& f) const {
         // y = xi + eta, formed from the reference bond and the relative displacement
         // separately: far more accurate than differencing current positions.
         const Vec<Dim> y = (points_[j] - xi_i) + (uj - ui);
-        const double r = y.norm();
-        fi += (stiffness_[b] * (1.0 - length_[b] / r)) * y;
+        if constexpr (Dim == 1) {
+          // (1 - L/|y|) y = y - L sign(y): no square root, no division.
+          fi[0] += stiffness_[b] * (y[0] - std::copysign(length_[b], y[0]));
+        } else {
+          fi += (stiffness_[b] * (1.0 - length_[b] / y.norm())) * y;
+        }
       }
       fi += body_force_.template segment<Dim>(static_cast<Eigen::Index>(Dim) * i);
     }

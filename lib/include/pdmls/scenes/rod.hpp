@@ -1,0 +1,44 @@
+#pragma once
+/// @file
+/// Scene 1 of the paper (Sec. 4.1-4.2; Madenci & Oterkus Sec. 8.1): a rod fixed at x = 0 by
+/// a layer of fictitious points, free at x = L, released from uniform strain. Shared by the
+/// rod study, the CVODE reference, the stability and error-budget studies and the benchmarks.
+
+#include "pdmls/analytic/rod.hpp"
+#include "pdmls/pd/body.hpp"
+
+namespace pdmls {
+
+struct RodScene {
+  int points = 1000;              ///< real points, at x_i = dx/2 + (i - 1) dx
+  double dx = 1e-3;               ///< spacing [m]
+  int fictitious = 3;             ///< fixed points at -dx/2, -3dx/2, ... (u = v = 0)
+  double horizon_factor = 3.015;  ///< delta / dx
+  double youngs_modulus = 200e9;  ///< E [Pa]
+  double density = 7850.0;        ///< rho [kg/m^3]
+  double initial_strain = 1e-3;   ///< eps0
+  bool surface_correction = true;
+  bool partial_volume = true;
+
+  /// Throws Error(input) naming the first bad field.
+  void validate() const;
+  [[nodiscard]] double length() const { return points * dx; }
+  [[nodiscard]] double horizon() const { return horizon_factor * dx; }
+  /// Cross-section A = dx^2 (it cancels from the 1D dynamics: c V = 2 E dx / delta^2).
+  [[nodiscard]] double area() const { return dx * dx; }
+  [[nodiscard]] double micromodulus() const;
+  /// Index of the first real point in the body (the fictitious ones come first).
+  [[nodiscard]] int first_real() const { return fictitious; }
+
+  [[nodiscard]] BodySetup<1> setup() const;
+  [[nodiscard]] Body<1> body() const { return Body<1>(setup()); }
+  /// The real points only (what the fits use).
+  [[nodiscard]] Points<1> real_points() const;
+  /// u(x, 0) = eps0 x on the real points, 0 on the fictitious ones.
+  [[nodiscard]] Dofs initial_displacement() const;
+  [[nodiscard]] RodVibration analytic() const;
+  /// The paper's time step formula, dt = 0.8 sqrt(2 rho dx / (2 delta A c)) (1.946e-7 s).
+  [[nodiscard]] double book_time_step() const;
+};
+
+}  // namespace pdmls

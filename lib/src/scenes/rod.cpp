@@ -1,0 +1,72 @@
+#include "pdmls/scenes/rod.hpp"
+
+#include <cmath>
+
+#include "pdmls/core/error.hpp"
+#include "pdmls/geometry/lattice.hpp"
+#include "pdmls/pd/material.hpp"
+
+namespace pdmls {
+
+void RodScene::validate() const {
+  require(points >= 8, "rod: --points must be at least 8, got {}", points);
+  require(dx > 0.0 && std::isfinite(dx), "rod: --dx must be positive, got {}", dx);
+  require(fictitious >= 1, "rod: --fictitious must be at least 1, got {}", fictitious);
+  require(horizon_factor >= 1.0 && horizon_factor <= 10.0, "rod: --horizon-factor must be in [1, 10], got {}",
+          horizon_factor);
+  require(fictitious >= static_cast<int>(std::floor(horizon_factor)),
+          "rod: {} fictitious points do not cover the horizon of {} dx", fictitious, horizon_factor);
+  require(youngs_modulus > 0.0, "rod: --youngs-modulus must be positive, got {}", youngs_modulus);
+  require(density > 0.0, "rod: --density must be positive, got {}", density);
+  require(std::isfinite(initial_strain), "rod: --initial-strain must be finite, got {}", initial_strain);
+}
+
+double RodScene::micromodulus() const { return pdmls::micromodulus<1>(youngs_modulus, horizon(), area()); }
+
+namespace {
+// Fictitious points first, then the real ones: one lattice, so every part sees the same coordinates.
+Points<1> all_points(const RodScene& r) {
+  return lattice_points<1>(Vec<1>(-(r.fictitious - 0.5) * r.dx), r.dx, {r.points + r.fictitious});
+}
+}  // namespace
+
+BodySetup<1> RodScene::setup() const {
+  validate();
+  BodySetup<1> s;
+  s.points = all_points(*this);
+  s.volumes.assign(s.points.size(), area() * dx);
+  s.spacing = dx;
+  s.horizon = horizon();
+  s.micromodulus = micromodulus();
+  s.density = density;
+  s.youngs_modulus = youngs_modulus;
+  s.partial_volume = partial_volume;
+  s.surface_correction = surface_correction;
+  s.fixed.assign(s.points.size(), 0);
+  for (int i = 0; i < fictitious; ++i) s.fixed[i] = 1;
+  return s;
+}
+
+Points<1> RodScene::real_points() const {
+  validate();
+  Points<1> all = all_points(*this);
+  return {all.begin() + fictitious, all.end()};
+}
+
+Dofs RodScene::initial_displacement() const {
+  validate();
+  const Points<1> all = all_points(*this);
+  Dofs u = Dofs::Zero(points + fictitious);
+  for (int i = fictitious; i < points + fictitious; ++i) u[i] = initial_strain * all[i][0];
+  return u;
+}
+
+RodVibration RodScene::analytic() const {
+  return {length(), initial_strain, std::sqrt(youngs_modulus / density)};
+}
+
+double RodScene::book_time_step() const {
+  return 0.8 * std::sqrt(2.0 * density * dx / (2.0 * horizon() * area() * micromodulus()));
+}
+
+}  // namespace pdmls

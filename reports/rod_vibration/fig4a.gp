@@ -1,0 +1,17 @@
+# Paper Fig. 4(a): LS fit at x = 0.4997 m against the analytic solution, and its error.
+# Usage: gnuplot -e "data='reports/data/rod_vibration'; out='fig.png'" fig4a.gp
+load "reports/common.gp"
+set output out
+f = data."/history.csv"
+set multiplot layout 2,1 title "Rod, x = 0.4997 m: windowed least squares (degree 2) vs Eq. 30"
+set ylabel "u [mm]"
+set format x ""
+plot f using ($1*1e3):(column("x0.4997_analytic_m")*1e3) with lines ls 1 title "analytic (Eq. 30)", \
+     f using ($1*1e3):(column("x0.4997_ls_m")*1e3) with lines ls 2 title "LS fit of PD nodes"
+set format x "%g"
+set xlabel "t [ms]"
+set ylabel "LS - analytic [μm]"
+set key bottom right
+plot f using ($1*1e3):((column("x0.4997_ls_m")-column("x0.4997_analytic_m"))*1e6) with lines ls 2 title "LS error", \
+     f using ($1*1e3):((column("x0.4997_node_m")-column("x0.4997_analytic_m"))*1e6) with lines ls 4 title "nearest PD node error"
+unset multiplot

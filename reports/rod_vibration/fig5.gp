@@ -1,0 +1,18 @@
+# Paper Fig. 5: LS and MLS against the analytic solution at x = 0.4991 m (FEM: see the error budget).
+load "reports/common.gp"
+set output out
+f = data."/history.csv"
+set multiplot layout 2,1 title "Rod, x = 0.4991 m: LS and MLS reconstructions of the PD solution vs Eq. 30"
+set ylabel "u [mm]"
+set format x ""
+plot f using ($1*1e3):(column("x0.4991_analytic_m")*1e3) with lines ls 1 title "analytic (Eq. 30)", \
+     f using ($1*1e3):(column("x0.4991_ls_m")*1e3) with lines ls 2 title "LS", \
+     f using ($1*1e3):(column("x0.4991_mls_m")*1e3) with lines ls 3 title "MLS"
+set format x "%g"
+set xlabel "t [ms]"
+set ylabel "fit - analytic [μm]"
+set key bottom right
+plot f using ($1*1e3):((column("x0.4991_ls_m")-column("x0.4991_analytic_m"))*1e6) with lines ls 2 title "LS error", \
+     f using ($1*1e3):((column("x0.4991_mls_m")-column("x0.4991_analytic_m"))*1e6) with lines ls 3 title "MLS error", \
+     f using ($1*1e3):((column("x0.4991_node_m")-column("x0.4991_analytic_m"))*1e6) with lines ls 4 title "nearest PD node (x = 0.4995)"
+unset multiplot

@@ -1,0 +1,2 @@
+add_executable(rod_vibration main.cpp)
+target_link_libraries(rod_vibration PRIVATE pdmls)

@@ -1,0 +1,91 @@
+"""Shared helpers for the checks: run the executables, read pdmls CSVs, compare columns.
+
+Run with /usr/bin/python3 -m pytest tests/checks (Debian's numpy and pytest).
+`--refresh-reference` rewrites the *regression* copies under reference/data/ from the
+current build instead of comparing against them; independent references (analytic
+solutions, SUNDIALS at tight tolerance, LAMMPS) are made by their own scripts only.
+"""
+import csv
+import io
+import pathlib
+import subprocess
+
+import numpy as np
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+BIN = ROOT / "build" / "bin"
+REFERENCE = ROOT / "reference" / "data"
+
+
+def pytest_addoption(parser):
+    parser.addoption("--refresh-reference", action="store_true",
+                     help="rewrite the regression copies in reference/data from this build")
+
+
+@pytest.fixture(scope="session")
+def refresh(request):
+    return request.config.getoption("--refresh-reference")
+
+
+def run(exe, *args, check=True, cwd=ROOT, timeout=1800):
+    """Runs build/bin/<exe> with args; returns the CompletedProcess (text mode)."""
+    path = BIN / exe
+    assert path.exists(), f"{path} is missing: run `make build` first"
+    proc = subprocess.run([str(path), *map(str, args)], cwd=cwd, capture_output=True, text=True,
+                          timeout=timeout)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"{exe} {' '.join(map(str, args))} exited {proc.returncode}\n"
+                             f"stdout:\n{proc.stdout}\nstderr:\n{proc.stderr}")
+    return proc
+
+
+class Table:
+    """A pdmls CSV: the '#' header lines, the column names, and the rows as strings."""
+
+    def __init__(self, path):
+        self.path = pathlib.Path(path)
+        text = self.path.read_text()
+        lines = text.splitlines()
+        self.comments = [ln for ln in lines if ln.startswith("#")]
+        body = [ln for ln in lines if not ln.startswith("#")]
+        rows = list(csv.reader(io.StringIO("\n".join(body))))
+        self.columns = rows[0]
+        self.rows = rows[1:]
+
+    def column(self, name):
+        assert name in self.columns, f"{self.path.name}: no column {name!r} in {self.columns}"
+        k = self.columns.index(name)
+        return [r[k] for r in self.rows]
+
+    def numbers(self, name):
+        return np.array([float(v) for v in self.column(name)])
+
+    def where(self, **match):
+        """Rows (as dicts) whose named columns equal the given strings or numbers."""
+        out = []
+        for r in self.rows:
+            d = dict(zip(self.columns, r))
+            if all((float(d[k]) == v) if isinstance(v, float) else (d[k] == v) for k, v in match.items()):
+                out.append(d)
+        return out
+
+
+def assert_close(name, actual, expected, rtol=0.0, atol=0.0):
+    """Like numpy.testing.assert_allclose, but the message names the column and the worst entry."""
+    actual, expected = np.asarray(actual, float), np.asarray(expected, float)
+    assert actual.shape == expected.shape, f"{name}: shape {actual.shape} vs {expected.shape}"
+    err = np.abs(actual - expected)
+    limit = atol + rtol * np.abs(expected)
+    worst = int(np.argmax(err - limit))
+    rel = err / np.maximum(np.abs(expected), np.finfo(float).tiny)
+    assert np.all(err <= limit), (
+        f"{name}: {int(np.sum(err > limit))} of {err.size} entries beyond atol={atol} rtol={rtol}; "
+        f"worst at index {worst}: {actual[worst]!r} vs {expected[worst]!r} "
+        f"(abs err {err[worst]:.3e}, rel err {rel[worst]:.3e})")
+    return float(np.max(rel))
+
+
+def assert_provenance(table, study):
+    assert table.comments and table.comments[0].startswith(f"# study={study} git="), \
+        f"{table.path}: first line is not a provenance header: {table.comments[:1]}"
