@@ -17,12 +17,17 @@ enum class BasisKind {
 
 /// The m = C(k + Dim, Dim) terms of total degree <= k, ordered by total degree, then
 /// lexicographically with axis 0 highest (1D: 1, z, z^2, ...; 2D: 1, z0, z1, z0^2, z0 z1, z1^2).
-/// Term 0 is the constant and terms 1..Dim are z0..z(Dim-1), for either kind, so the value
-/// and the gradient of a fitted polynomial at z = 0 are its coefficients 0 and 1..Dim.
+/// Term 0 is the constant and terms 1..Dim are z0..z(Dim-1), for either kind. For monomials
+/// every other term and its gradient vanish at z = 0, so the value and the gradient of a fitted
+/// polynomial at z = 0 are its coefficients 0 and 1..Dim (what MLS relies on); Legendre terms
+/// do not vanish there (P_2(0) = -1/2), so this shortcut holds for monomials only.
 template <int Dim>
 class PolynomialBasis {
  public:
-  /// `degree` >= 0; throws Error(input) otherwise.
+  /// Highest degree accepted: evaluation keeps its per-axis tables on the stack.
+  static constexpr int max_degree = 32;
+
+  /// 0 <= `degree` <= max_degree; throws Error(input) otherwise.
   explicit PolynomialBasis(int degree, BasisKind kind = BasisKind::monomial);
 
   [[nodiscard]] int degree() const noexcept { return degree_; }
@@ -32,9 +37,9 @@ class PolynomialBasis {
   /// Exponent tuple of each term.
   [[nodiscard]] const std::vector<std::array<int, Dim>>& exponents() const noexcept { return exponents_; }
 
-  /// p(z) into `out[0..m)`.
+  /// p(z) into `out[0..m)`. Allocation-free.
   void evaluate(const Vec<Dim>& z, double* out) const;
-  /// p(z) into `p[0..m)` and dp/dz_d into `dp[d * m + k]`.
+  /// p(z) into `p[0..m)` and dp/dz_d into `dp[d * m + k]`. Allocation-free.
   void evaluate_with_gradient(const Vec<Dim>& z, double* p, double* dp) const;
 
  private:
