@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "pdmls/core/error.hpp"
+#include "weight_kernels.hpp"
 
 namespace pdmls {
 namespace {
@@ -21,29 +22,13 @@ constexpr std::array<NamedKind, 4> kNames{{
 
 }  // namespace
 
-// The shifted exponential w = (exp(-(d/a)^2) - e1) / (1 - e1), e1 = exp(-1/a^2). For
-// a > 1 both exponentials are close to 1 and their difference cancels, so it is written
-// there as e1 expm1((1 - d^2)/a^2) / (-expm1(-1/a^2)); for a <= 1 that form could overflow
-// (expm1 of up to 1/a^2) and the plain form is accurate (1 - e1 >= 1 - 1/e).
 double Weight::operator()(double d) const noexcept {
   if (d > 1.0) return 0.0;
   switch (kind) {
-    case WeightKind::exponential: {
-      const double s = d / alpha;
-      return std::exp(-s * s);
-    }
-    case WeightKind::exponential_shifted: {
-      const double ia2 = 1.0 / (alpha * alpha);
-      if (ia2 >= 1.0) return (std::exp(-d * d * ia2) - std::exp(-ia2)) / -std::expm1(-ia2);
-      return std::exp(-ia2) * std::expm1((1.0 - d * d) * ia2) / -std::expm1(-ia2);
-    }
-    case WeightKind::cubic_spline:
-      if (d <= 0.5) return 2.0 / 3.0 - 4.0 * d * d + 4.0 * d * d * d;
-      return 4.0 / 3.0 - 4.0 * d + 4.0 * d * d - 4.0 / 3.0 * d * d * d;
-    case WeightKind::quartic_spline: {
-      const double d2 = d * d;
-      return 1.0 - 6.0 * d2 + 8.0 * d2 * d - 3.0 * d2 * d2;
-    }
+    case WeightKind::exponential: return detail::weight_inside<WeightKind::exponential>(d, alpha);
+    case WeightKind::exponential_shifted: return detail::weight_inside<WeightKind::exponential_shifted>(d, alpha);
+    case WeightKind::cubic_spline: return detail::weight_inside<WeightKind::cubic_spline>(d, alpha);
+    case WeightKind::quartic_spline: return detail::weight_inside<WeightKind::quartic_spline>(d, alpha);
   }
   return 0.0;
 }
@@ -51,19 +36,11 @@ double Weight::operator()(double d) const noexcept {
 double Weight::derivative(double d) const noexcept {
   if (d > 1.0) return 0.0;
   switch (kind) {
-    case WeightKind::exponential: {
-      const double s = d / alpha;
-      return -2.0 * d / (alpha * alpha) * std::exp(-s * s);
-    }
-    case WeightKind::exponential_shifted: {
-      const double ia2 = 1.0 / (alpha * alpha);
-      return -2.0 * d * ia2 * std::exp(-d * d * ia2) / -std::expm1(-ia2);
-    }
-    case WeightKind::cubic_spline:
-      if (d <= 0.5) return -8.0 * d + 12.0 * d * d;
-      return -4.0 + 8.0 * d - 4.0 * d * d;
-    case WeightKind::quartic_spline:
-      return -12.0 * d + 24.0 * d * d - 12.0 * d * d * d;
+    case WeightKind::exponential: return detail::weight_derivative_inside<WeightKind::exponential>(d, alpha);
+    case WeightKind::exponential_shifted:
+      return detail::weight_derivative_inside<WeightKind::exponential_shifted>(d, alpha);
+    case WeightKind::cubic_spline: return detail::weight_derivative_inside<WeightKind::cubic_spline>(d, alpha);
+    case WeightKind::quartic_spline: return detail::weight_derivative_inside<WeightKind::quartic_spline>(d, alpha);
   }
   return 0.0;
 }

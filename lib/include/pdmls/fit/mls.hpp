@@ -25,31 +25,73 @@ struct MlsOptions {
 };
 
 /// Shape functions at one query point: u^h(x) = sum_k phi[k] u[index[k]].
+///
+/// `phi` and `grad` are Eigen maps over storage the object owns and keeps between queries:
+/// an Eigen::VectorXd would reallocate whenever the support size changes (every few queries
+/// off a lattice), so a warm ShapeFunctions is refilled without touching the heap. They read
+/// like Eigen vectors (`sf.phi.sum()`, `sf.phi.dot(v)`, `sf.grad.row(k)`); only Mls resizes them.
+/// Copying and moving rebind the maps to the copy's own storage.
 template <int Dim>
 struct ShapeFunctions {
+  using GradMatrix = Eigen::Matrix<double, Eigen::Dynamic, Dim>;
+
   std::vector<int> index;  ///< node indices in the support (|x_i - x| <= R), ascending
-  Eigen::VectorXd phi;     ///< Phi_i(x) for each index
+  Eigen::Map<Eigen::VectorXd> phi{nullptr, 0};  ///< Phi_i(x) for each index
   /// d Phi_i / dx_d (diffuse derivative: gradient of the local polynomial at x);
-  /// rows follow `index`; empty unless MlsOptions::gradients.
-  Eigen::Matrix<double, Eigen::Dynamic, Dim> grad;
+  /// rows follow `index`; empty (0 rows) unless MlsOptions::gradients.
+  Eigen::Map<GradMatrix> grad{nullptr, 0, Dim};
   int neighbours = 0;       ///< nodes with nonzero weight
-  double condition = 0.0;   ///< condition number (2-norm, or a cheap 1-norm estimate) of the scaled moment matrix
+  /// Condition number of the scaled moment matrix: Eigen's 1-norm estimate `1 / LLT::rcond()`
+  /// when Cholesky is used, the exact 2-norm (SVD) when the rank-revealing fallback ran;
+  /// 0 if no moment matrix was formed (too few neighbours), +inf if it is exactly singular.
+  double condition = 0.0;
   FitStatus status = FitStatus::ok;
 
-  /// sum_k phi[k] values[index[k]]. Precondition: status == ok.
+  ShapeFunctions() = default;
+  ShapeFunctions(const ShapeFunctions& other);
+  ShapeFunctions(ShapeFunctions&& other) noexcept;
+  ShapeFunctions& operator=(const ShapeFunctions& other);
+  ShapeFunctions& operator=(ShapeFunctions&& other) noexcept;
+  ~ShapeFunctions() = default;
+
+  /// sum_k phi[k] values[index[k]]. Precondition: status == ok. Throws Error(input) if
+  /// `values` is too short for `index`.
   [[nodiscard]] double value(const Eigen::VectorXd& values) const;
   /// sum_k grad(k, :) values[index[k]]. Precondition: status == ok and gradients computed.
+  /// Throws Error(input) if `values` is too short or no gradients were computed.
   [[nodiscard]] Vec<Dim> gradient(const Eigen::VectorXd& values) const;
+
+  /// Sizes phi to n entries and grad to n x Dim (or 0 x Dim), keeping capacity. Entries are unspecified.
+  void resize(int n, bool with_gradients);
+
+ private:
+  void rebind(int n, int grad_rows);
+  std::vector<double> phi_storage_;
+  std::vector<double> grad_storage_;
 };
 
 /// MLS over a fixed node set. The basis is p((x_i - x) / R), so the moment matrix
 /// A = P^T W P stays well conditioned whatever the node spacing and however far the nodes
 /// are from the origin; it is factorised by Cholesky, with a rank-revealing fallback
 /// (SVD) when Cholesky fails or the estimated condition number is large.
+///
+/// Status of one query, in the order tested:
+/// - too_few_neighbours: fewer nodes with w > 0 than basis terms (also for a non-finite x);
+/// - singular: Cholesky failed or was doubtful and the SVD of A has
+///   s_min <= eps * m * n * s_max (the first-order bound on the rounding error of forming A
+///   from n nodes), or the result is not finite;
+/// - ill_conditioned: cond_2(A) > max_condition;
+/// - ok otherwise. The SVD is only computed when Cholesky fails or its 1-norm estimate
+///   exceeds min(1e8, max_condition / 100), so the status near max_condition is decided on
+///   the exact 2-norm.
+/// Degrees 0..3 run on fixed-size kernels (no heap use once `out` is warm); higher degrees
+/// use a per-thread workspace. The const methods may be called from several threads at once.
 template <int Dim>
 class Mls {
  public:
-  /// Throws Error(input) for an empty node set, a non-positive radius or degree < 0.
+  /// Throws Error(input) for an empty node set, a non-finite node, a non-positive or
+  /// non-finite radius, a degree outside [0, PolynomialBasis::max_degree], a non-positive
+  /// max_condition, or a non-positive alpha for an exponential weight.
   Mls(Points<Dim> nodes, const MlsOptions& options);
 
   [[nodiscard]] const Points<Dim>& nodes() const noexcept { return tree_.points(); }
@@ -71,13 +113,17 @@ class Mls {
 };
 
 /// Leave-one-out residuals at the nodes, from the exact closed form
-/// r_i = (y_i - yhat_i) / (1 - Phi_i(x_i)) (no refits).
+/// r_i = (y_i - yhat_i) / (1 - Phi_i(x_i)) (no refits). Exact because the weights of the fit
+/// at x_i do not depend on the values: removing node i is a rank-one change of A(x_i).
 struct LeaveOneOut {
-  Eigen::VectorXd residual;   ///< r_i per node (valid only where the node's fit is ok)
-  double rms = 0.0;           ///< RMS of the residuals
-  FitStatus status = FitStatus::ok;  ///< worst status met; singular also when 1 - Phi_i(x_i) ~ 0
-  int worst_node = -1;        ///< a node where status != ok (-1 if none)
+  Eigen::VectorXd residual;   ///< r_i per node; NaN where the node's fit is not ok
+  double rms = 0.0;           ///< RMS over the nodes whose residual is valid (NaN if none is)
+  /// Worst status met, by severity ok < ill_conditioned < singular < too_few_neighbours;
+  /// singular also when |1 - Phi_i(x_i)| < 1e-12 (node i alone decides its own fit).
+  FitStatus status = FitStatus::ok;
+  int worst_node = -1;        ///< the first node with that worst status (-1 if all ok)
 };
+/// Throws Error(input) if `values` does not have one entry per node.
 template <int Dim>
 [[nodiscard]] LeaveOneOut leave_one_out(const Mls<Dim>& mls, const Eigen::VectorXd& values);
 

@@ -1,0 +1,481 @@
+// GCC 12 with -march=native (AVX-512) reports -Wmaybe-uninitialized inside Eigen's own packet
+// code (_mm512_undefined_pd in GEBP/predux): a known false positive, silenced for this file only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
+#include "pdmls/fit/mls.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <new>
+#include <string>
+#include <utility>
+
+#include <Eigen/Cholesky>
+#include <Eigen/SVD>
+
+#include "pdmls/core/error.hpp"
+#include "weight_kernels.hpp"
+
+namespace pdmls {
+
+// ---------------------------------------------------------------------------------------
+// ShapeFunctions: Eigen maps over storage that keeps its capacity.
+
+template <int Dim>
+ShapeFunctions<Dim>::ShapeFunctions(const ShapeFunctions& other)
+    : index(other.index),
+      neighbours(other.neighbours),
+      condition(other.condition),
+      status(other.status),
+      phi_storage_(other.phi_storage_),
+      grad_storage_(other.grad_storage_) {
+  rebind(static_cast<int>(other.phi.size()), static_cast<int>(other.grad.rows()));
+}
+
+template <int Dim>
+ShapeFunctions<Dim>::ShapeFunctions(ShapeFunctions&& other) noexcept
+    : index(std::move(other.index)),
+      neighbours(other.neighbours),
+      condition(other.condition),
+      status(other.status),
+      phi_storage_(std::move(other.phi_storage_)),
+      grad_storage_(std::move(other.grad_storage_)) {
+  rebind(static_cast<int>(other.phi.size()), static_cast<int>(other.grad.rows()));
+  other.index.clear();
+  other.phi_storage_.clear();
+  other.grad_storage_.clear();
+  other.rebind(0, 0);
+}
+
+template <int Dim>
+ShapeFunctions<Dim>& ShapeFunctions<Dim>::operator=(const ShapeFunctions& other) {
+  if (this == &other) return *this;
+  index = other.index;
+  neighbours = other.neighbours;
+  condition = other.condition;
+  status = other.status;
+  phi_storage_ = other.phi_storage_;
+  grad_storage_ = other.grad_storage_;
+  rebind(static_cast<int>(other.phi.size()), static_cast<int>(other.grad.rows()));
+  return *this;
+}
+
+template <int Dim>
+ShapeFunctions<Dim>& ShapeFunctions<Dim>::operator=(ShapeFunctions&& other) noexcept {
+  if (this == &other) return *this;
+  const auto n = static_cast<int>(other.phi.size());
+  const auto rows = static_cast<int>(other.grad.rows());
+  index = std::move(other.index);
+  neighbours = other.neighbours;
+  condition = other.condition;
+  status = other.status;
+  phi_storage_ = std::move(other.phi_storage_);
+  grad_storage_ = std::move(other.grad_storage_);
+  rebind(n, rows);
+  other.index.clear();
+  other.phi_storage_.clear();
+  other.grad_storage_.clear();
+  other.rebind(0, 0);
+  return *this;
+}
+
+// Placement new is Eigen's documented way to point an existing Map at other memory.
+template <int Dim>
+void ShapeFunctions<Dim>::rebind(int n, int grad_rows) {
+  new (&phi) Eigen::Map<Eigen::VectorXd>(n > 0 ? phi_storage_.data() : nullptr, n);
+  new (&grad) Eigen::Map<GradMatrix>(grad_rows > 0 ? grad_storage_.data() : nullptr, grad_rows, Dim);
+}
+
+template <int Dim>
+void ShapeFunctions<Dim>::resize(int n, bool with_gradients) {
+  const auto size = static_cast<std::size_t>(n);
+  if (phi_storage_.size() < size) phi_storage_.resize(std::max(size, 2 * phi_storage_.size()));
+  const int rows = with_gradients ? n : 0;
+  const auto grad_size = static_cast<std::size_t>(rows) * Dim;
+  if (grad_storage_.size() < grad_size) grad_storage_.resize(std::max(grad_size, 2 * grad_storage_.size()));
+  rebind(n, rows);
+}
+
+template <int Dim>
+double ShapeFunctions<Dim>::value(const Eigen::VectorXd& values) const {
+  require(index.empty() || index.back() < values.size(),
+          "ShapeFunctions::value: values has {} entries but the support uses node {}", values.size(),
+          index.empty() ? -1 : index.back());
+  double sum = 0.0;
+  for (std::size_t k = 0; k < index.size(); ++k) sum += phi[static_cast<Eigen::Index>(k)] * values[index[k]];
+  return sum;
+}
+
+template <int Dim>
+Vec<Dim> ShapeFunctions<Dim>::gradient(const Eigen::VectorXd& values) const {
+  require(index.empty() || index.back() < values.size(),
+          "ShapeFunctions::gradient: values has {} entries but the support uses node {}", values.size(),
+          index.empty() ? -1 : index.back());
+  require(static_cast<std::size_t>(grad.rows()) == index.size(),
+          "ShapeFunctions::gradient: no gradients were computed (set MlsOptions::gradients)");
+  Vec<Dim> sum = Vec<Dim>::Zero();
+  for (std::size_t k = 0; k < index.size(); ++k)
+    sum += grad.row(static_cast<Eigen::Index>(k)).transpose() * values[index[k]];
+  return sum;
+}
+
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// ---------------------------------------------------------------------------------------
+// Compile-time monomial bases for the fixed-size kernels (degree 0..3), in the same order
+// as PolynomialBasis (by total degree, then lexicographic with axis 0 highest).
+
+constexpr int term_count(int dim, int degree) {
+  int r = 1;
+  for (int i = 1; i <= dim; ++i) r = r * (degree + i) / i;
+  return r;
+}
+
+template <int Dim, std::size_t M>
+constexpr void append_terms(int total, int axis, std::array<int, Dim>& e, std::array<std::array<int, Dim>, M>& out,
+                            std::size_t& n) {
+  if (axis == Dim - 1) {
+    e[static_cast<std::size_t>(axis)] = total;
+    out[n++] = e;
+    return;
+  }
+  for (int a = total; a >= 0; --a) {
+    e[static_cast<std::size_t>(axis)] = a;
+    append_terms<Dim, M>(total - a, axis + 1, e, out, n);
+  }
+}
+
+template <int Dim, int K>
+struct FixedMonomials {
+  static constexpr int M = term_count(Dim, K);
+  static constexpr auto exponents = [] {
+    std::array<std::array<int, Dim>, static_cast<std::size_t>(M)> out{};
+    std::array<int, Dim> e{};
+    std::size_t n = 0;
+    for (int total = 0; total <= K; ++total) append_terms<Dim>(total, 0, e, out, n);
+    return out;
+  }();
+
+  template <std::size_t T>
+  static double term(const double (&pw)[Dim][K + 1]) {
+    double v = pw[0][exponents[T][0]];
+    for (int d = 1; d < Dim; ++d) v *= pw[d][exponents[T][static_cast<std::size_t>(d)]];
+    return v;
+  }
+
+  template <class Out>
+  static void evaluate(const Vec<Dim>& z, Out& p) {
+    double pw[Dim][K + 1];
+    for (int d = 0; d < Dim; ++d) {
+      pw[d][0] = 1.0;
+      for (int a = 1; a <= K; ++a) pw[d][a] = pw[d][a - 1] * z[d];
+    }
+    [&]<std::size_t... T>(std::index_sequence<T...>) {
+      ((p[static_cast<Eigen::Index>(T)] = term<T>(pw)), ...);
+    }(std::make_index_sequence<static_cast<std::size_t>(M)>{});
+  }
+};
+
+// ---------------------------------------------------------------------------------------
+// The kernel: one query, fixed (M = m) or dynamic (M = Eigen::Dynamic) size.
+
+template <int Dim, int M>
+struct Workspace {
+  using Mat = Eigen::Matrix<double, M, M>;
+  using Vect = Eigen::Matrix<double, M, 1>;
+  using Rhs = Eigen::Matrix<double, M, Dim + 1>;
+  explicit Workspace(int m) {
+    if constexpr (M == Eigen::Dynamic) {  // fixed sizes take the default constructors
+      A.resize(m, m);
+      p.resize(m);
+      C.resize(m, Dim + 1);
+      llt = Eigen::LLT<Mat>(m);
+    }
+  }
+  Mat A;
+  Vect p;
+  Rhs C;  ///< columns: A^-1 e_0 (values), A^-1 e_{1+d} (gradients)
+  Eigen::LLT<Mat> llt;
+};
+
+// Weights w(d_k) of the support nodes into out.phi (overwritten by phi later); returns the
+// number with w > 0. d is clamped to 1: a node is in the support iff |x_i - x|^2 <= R^2
+// (the kd-tree's test), and rounding in |x_i - x| / R must not push it outside.
+template <WeightKind Kind, int Dim>
+int weights_of(const Points<Dim>& nodes, const Vec<Dim>& x, double inv_r, double alpha, ShapeFunctions<Dim>& out) {
+  int positive = 0;
+  const auto n = out.index.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const double d = std::min(std::sqrt((nodes[static_cast<std::size_t>(out.index[k])] - x).squaredNorm()) * inv_r, 1.0);
+    const double w = detail::weight_inside<Kind>(d, alpha);
+    out.phi[static_cast<Eigen::Index>(k)] = w;
+    positive += w > 0.0 ? 1 : 0;
+  }
+  return positive;
+}
+
+template <int Dim>
+int weights_of(const Weight& weight, const Points<Dim>& nodes, const Vec<Dim>& x, double inv_r,
+               ShapeFunctions<Dim>& out) {
+  switch (weight.kind) {
+    case WeightKind::exponential:
+      return weights_of<WeightKind::exponential>(nodes, x, inv_r, weight.alpha, out);
+    case WeightKind::exponential_shifted:
+      return weights_of<WeightKind::exponential_shifted>(nodes, x, inv_r, weight.alpha, out);
+    case WeightKind::cubic_spline:
+      return weights_of<WeightKind::cubic_spline>(nodes, x, inv_r, weight.alpha, out);
+    case WeightKind::quartic_spline:
+      return weights_of<WeightKind::quartic_spline>(nodes, x, inv_r, weight.alpha, out);
+  }
+  return 0;
+}
+
+// The rank-revealing fallback: SVD of A. Decides singular / ill_conditioned on the exact
+// 2-norm condition number and, if neither, solves for the needed columns of C.
+template <int Dim, int M>
+FitStatus solve_by_svd(Workspace<Dim, M>& ws, int m, int contributing, int columns, double max_condition,
+                       double& condition) {
+  using Mat = typename Workspace<Dim, M>::Mat;
+  const Eigen::JacobiSVD<Mat> svd(ws.A, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const auto& s = svd.singularValues();
+  const double s_max = s(0);
+  const double s_min = s(m - 1);
+  condition = s_min > 0.0 ? s_max / s_min : kInf;
+  if (!std::isfinite(s_max) || !(s_max > 0.0) || s_min <= kEps * m * contributing * s_max) {
+    return FitStatus::singular;
+  }
+  if (!(condition <= max_condition)) return FitStatus::ill_conditioned;
+  // C = V S^-1 U^T [e_0 .. e_columns-1]: rows 0..columns-1 of U, as columns.
+  const auto& U = svd.matrixU();
+  const auto& V = svd.matrixV();
+  for (int j = 0; j < columns; ++j) {
+    typename Workspace<Dim, M>::Vect t = U.row(j).transpose();
+    t.array() /= s.array();
+    ws.C.col(j).noalias() = V * t;
+  }
+  return FitStatus::ok;
+}
+
+template <int Dim, int M, class EvalBasis>
+void fill(const Points<Dim>& nodes, const Vec<Dim>& x, const MlsOptions& options, int m, const EvalBasis& eval,
+          Workspace<Dim, M>& ws, ShapeFunctions<Dim>& out) {
+  const int n = static_cast<int>(out.index.size());
+  const double inv_r = 1.0 / options.radius;
+  out.resize(n, options.gradients);
+  out.condition = 0.0;
+  out.neighbours = weights_of(options.weight, nodes, x, inv_r, out);
+  if (out.neighbours < m) {
+    out.status = FitStatus::too_few_neighbours;
+    return;
+  }
+
+  // Moment matrix A = sum_i w_i p(z_i) p(z_i)^T of the shifted, scaled basis.
+  ws.A.setZero();
+  for (int k = 0; k < n; ++k) {
+    const double w = out.phi[k];
+    if (w == 0.0) continue;
+    const Vec<Dim> z = (nodes[static_cast<std::size_t>(out.index[static_cast<std::size_t>(k)])] - x) * inv_r;
+    eval(z, ws.p);
+    ws.A.noalias() += (w * ws.p) * ws.p.transpose();
+  }
+
+  // p(0) = e_0 and dp/dz_d(0) = e_{1+d}: only these columns of A^-1 are needed. For degree 0
+  // there is no linear term and the diffuse gradient is 0 (C's extra columns stay 0).
+  const int columns = options.gradients ? std::min(m, Dim + 1) : 1;
+  ws.C.setZero();
+  const double trigger = std::min(1e8, options.max_condition / 100.0);
+  ws.llt.compute(ws.A);
+  bool cholesky = ws.llt.info() == Eigen::Success;
+  if (cholesky) {
+    const double rcond = ws.llt.rcond();
+    out.condition = rcond > 0.0 ? 1.0 / rcond : kInf;
+    cholesky = out.condition <= trigger;
+  }
+  if (cholesky) {
+    // Column 0 is always solved on its own, so phi is bitwise the same with or without
+    // gradients. Identity(m, Dim + 1) is [e_0 .. e_Dim] (degree 0: e_0 and zeros).
+    ws.C.col(0) = ws.llt.solve(Workspace<Dim, M>::Vect::Unit(m, 0));
+    if (options.gradients)
+      ws.C.template rightCols<Dim>() = ws.llt.solve(Workspace<Dim, M>::Rhs::Identity(m, Dim + 1).template rightCols<Dim>());
+    out.status = FitStatus::ok;
+  } else {
+    out.status = solve_by_svd(ws, m, out.neighbours, columns, options.max_condition, out.condition);
+    if (out.status != FitStatus::ok) return;
+  }
+
+  // phi_i = w_i p(z_i)^T A^-1 e_0 (Eq. 26 with A^-1), grad_i = w_i p(z_i)^T A^-1 e_{1+d} / R.
+  double check = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double w = out.phi[k];
+    if (w == 0.0) {
+      if (options.gradients) out.grad.row(k).setZero();
+      continue;
+    }
+    const Vec<Dim> z = (nodes[static_cast<std::size_t>(out.index[static_cast<std::size_t>(k)])] - x) * inv_r;
+    eval(z, ws.p);
+    const double phi = w * ws.p.dot(ws.C.col(0));
+    out.phi[k] = phi;
+    check += phi;
+    if (options.gradients) {
+      for (int d = 0; d < Dim; ++d) {
+        const double g = w * inv_r * ws.p.dot(ws.C.col(d + 1));
+        out.grad(k, d) = g;
+        check += g;
+      }
+    }
+  }
+  if (!std::isfinite(check)) out.status = FitStatus::singular;
+}
+
+template <int Dim, int K>
+void fill_fixed(const Points<Dim>& nodes, const Vec<Dim>& x, const MlsOptions& options, ShapeFunctions<Dim>& out) {
+  constexpr int M = FixedMonomials<Dim, K>::M;
+  Workspace<Dim, M> ws(M);
+  const auto eval = [](const Vec<Dim>& z, typename Workspace<Dim, M>::Vect& p) {
+    FixedMonomials<Dim, K>::evaluate(z, p);
+  };
+  fill(nodes, x, options, M, eval, ws, out);
+}
+
+template <int Dim>
+void fill_dynamic(const Points<Dim>& nodes, const Vec<Dim>& x, const MlsOptions& options,
+                  const PolynomialBasis<Dim>& basis, ShapeFunctions<Dim>& out) {
+  const int m = basis.size();
+  thread_local Workspace<Dim, Eigen::Dynamic> ws(0);
+  if (ws.A.rows() != m) ws = Workspace<Dim, Eigen::Dynamic>(m);
+  const auto eval = [&basis](const Vec<Dim>& z, Eigen::VectorXd& p) { basis.evaluate(z, p.data()); };
+  fill(nodes, x, options, m, eval, ws, out);
+}
+
+template <int Dim>
+std::string coordinates(const Vec<Dim>& x) {
+  std::string s = "(";
+  for (int d = 0; d < Dim; ++d) s += fmt::format("{}{}", d > 0 ? ", " : "", x[d]);
+  return s + ")";
+}
+
+template <int Dim>
+Points<Dim> checked(Points<Dim> nodes, const MlsOptions& options) {
+  require(!nodes.empty(), "Mls: the node set is empty");
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    require(nodes[i].allFinite(), "Mls: node {} is not finite: {}", i, coordinates<Dim>(nodes[i]));
+  require(std::isfinite(options.radius) && options.radius > 0.0,
+          "Mls: the support radius must be positive and finite, got {}", options.radius);
+  require(options.degree >= 0 && options.degree <= PolynomialBasis<Dim>::max_degree,
+          "Mls: the basis degree must be in [0, {}], got {}", PolynomialBasis<Dim>::max_degree, options.degree);
+  require(options.max_condition > 0.0, "Mls: max_condition must be positive, got {}", options.max_condition);
+  require(!options.weight.uses_alpha() || (std::isfinite(options.weight.alpha) && options.weight.alpha > 0.0),
+          "Mls: weight '{}' needs a positive finite alpha, got {}", options.weight.name(), options.weight.alpha);
+  return nodes;
+}
+
+int severity(FitStatus status) {
+  switch (status) {
+    case FitStatus::ok: return 0;
+    case FitStatus::ill_conditioned: return 1;
+    case FitStatus::singular: return 2;
+    case FitStatus::too_few_neighbours: return 3;
+  }
+  return 4;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------
+// Mls
+
+template <int Dim>
+Mls<Dim>::Mls(Points<Dim> nodes, const MlsOptions& options)
+    : tree_(checked<Dim>(std::move(nodes), options)), options_(options), basis_(options.degree) {}
+
+template <int Dim>
+void Mls<Dim>::shape_functions(const Vec<Dim>& x, ShapeFunctions<Dim>& out) const {
+  out.status = FitStatus::ok;
+  out.condition = 0.0;
+  out.neighbours = 0;
+  if (!x.allFinite()) {  // no node is within R of a non-finite point
+    out.index.clear();
+    out.resize(0, options_.gradients);
+    out.status = FitStatus::too_few_neighbours;
+    return;
+  }
+  tree_.within(x, options_.radius, out.index);
+  const auto& nodes = tree_.points();
+  switch (options_.degree) {
+    case 0: fill_fixed<Dim, 0>(nodes, x, options_, out); break;
+    case 1: fill_fixed<Dim, 1>(nodes, x, options_, out); break;
+    case 2: fill_fixed<Dim, 2>(nodes, x, options_, out); break;
+    case 3: fill_fixed<Dim, 3>(nodes, x, options_, out); break;
+    default: fill_dynamic<Dim>(nodes, x, options_, basis_, out); break;
+  }
+}
+
+template <int Dim>
+ShapeFunctions<Dim> Mls<Dim>::shape_functions(const Vec<Dim>& x) const {
+  ShapeFunctions<Dim> out;
+  shape_functions(x, out);
+  if (out.status != FitStatus::ok) {
+    fail_numerics(
+        "Mls::shape_functions: the fit at x = {} is {}: {} of {} nodes within radius {} have nonzero weight "
+        "({} weight) for {} basis terms (degree {}); condition number of the moment matrix {:.3e} "
+        "(max_condition {:.3e})",
+        coordinates<Dim>(x), to_string(out.status), out.neighbours, out.index.size(), options_.radius,
+        options_.weight.name(), basis_.size(), options_.degree, out.condition, options_.max_condition);
+  }
+  return out;
+}
+
+template <int Dim>
+LeaveOneOut leave_one_out(const Mls<Dim>& mls, const Eigen::VectorXd& values) {
+  const auto& nodes = mls.nodes();
+  const auto count = static_cast<Eigen::Index>(nodes.size());
+  require(values.size() == count, "leave_one_out: {} values given for {} nodes", values.size(), count);
+  LeaveOneOut result;
+  result.residual = Eigen::VectorXd::Constant(count, std::numeric_limits<double>::quiet_NaN());
+  ShapeFunctions<Dim> sf;
+  double sum_squares = 0.0;
+  int valid = 0;
+  for (Eigen::Index i = 0; i < count; ++i) {
+    mls.shape_functions(nodes[static_cast<std::size_t>(i)], sf);
+    FitStatus status = sf.status;
+    if (status == FitStatus::ok) {
+      const auto it = std::lower_bound(sf.index.begin(), sf.index.end(), static_cast<int>(i));
+      // Node i is at distance 0, so it is always in its own support.
+      const double phi_ii = sf.phi[it - sf.index.begin()];
+      const double denominator = 1.0 - phi_ii;
+      if (std::abs(denominator) < 1e-12) {
+        status = FitStatus::singular;
+      } else {
+        const double r = (values[i] - sf.value(values)) / denominator;
+        result.residual[i] = r;
+        sum_squares += r * r;
+        ++valid;
+      }
+    }
+    if (severity(status) > severity(result.status)) {
+      result.status = status;
+      result.worst_node = static_cast<int>(i);
+    }
+  }
+  result.rms = valid > 0 ? std::sqrt(sum_squares / valid) : std::numeric_limits<double>::quiet_NaN();
+  return result;
+}
+
+template struct ShapeFunctions<1>;
+template struct ShapeFunctions<2>;
+template struct ShapeFunctions<3>;
+template class Mls<1>;
+template class Mls<2>;
+template class Mls<3>;
+template LeaveOneOut leave_one_out<1>(const Mls<1>&, const Eigen::VectorXd&);
+template LeaveOneOut leave_one_out<2>(const Mls<2>&, const Eigen::VectorXd&);
+template LeaveOneOut leave_one_out<3>(const Mls<3>&, const Eigen::VectorXd&);
+
+}  // namespace pdmls
