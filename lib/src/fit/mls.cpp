@@ -12,9 +12,10 @@
 #include <limits>
 #include <new>
 #include <string>
+#include <type_traits>
 #include <utility>
+#include <vector>
 
-#include <Eigen/Cholesky>
 #include <Eigen/SVD>
 
 #include "pdmls/core/error.hpp"
@@ -170,39 +171,121 @@ struct FixedMonomials {
     return v;
   }
 
-  template <class Out>
-  static void evaluate(const Vec<Dim>& z, Out& p) {
+  static void evaluate(const Vec<Dim>& z, double* p) {
     double pw[Dim][K + 1];
     for (int d = 0; d < Dim; ++d) {
       pw[d][0] = 1.0;
       for (int a = 1; a <= K; ++a) pw[d][a] = pw[d][a - 1] * z[d];
     }
     [&]<std::size_t... T>(std::index_sequence<T...>) {
-      ((p[static_cast<Eigen::Index>(T)] = term<T>(pw)), ...);
+      ((p[T] = term<T>(pw)), ...);
     }(std::make_index_sequence<static_cast<std::size_t>(M)>{});
   }
 };
 
 // ---------------------------------------------------------------------------------------
-// The kernel: one query, fixed (M = m) or dynamic (M = Eigen::Dynamic) size.
+// Small dense SPD algebra on plain row-major arrays. With a compile-time size the compiler
+// unrolls every loop; Eigen's LLT would do the factorisation as well, but its condition
+// estimator and multi-column triangular solves go through generic kernels that cost more
+// than the whole moment matrix at m = 6.
 
-template <int Dim, int M>
-struct Workspace {
-  using Mat = Eigen::Matrix<double, M, M>;
-  using Vect = Eigen::Matrix<double, M, 1>;
-  using Rhs = Eigen::Matrix<double, M, Dim + 1>;
-  explicit Workspace(int m) {
-    if constexpr (M == Eigen::Dynamic) {  // fixed sizes take the default constructors
-      A.resize(m, m);
-      p.resize(m);
-      C.resize(m, Dim + 1);
-      llt = Eigen::LLT<Mat>(m);
+template <int M>
+constexpr int extent(int m) {
+  if constexpr (M == Eigen::Dynamic) return m;
+  else return M;
+}
+
+// Cholesky A = L L^T of the lower triangle of A (LAPACK potrf). False if a pivot is not
+// positive (A not numerically positive definite).
+template <int M>
+bool cholesky(const double* A, double* L, int m_runtime) {
+  const int m = extent<M>(m_runtime);
+  for (int j = 0; j < m; ++j) {
+    double s = A[j * m + j];
+    for (int k = 0; k < j; ++k) s -= L[j * m + k] * L[j * m + k];
+    if (!(s > 0.0)) return false;
+    const double d = std::sqrt(s);
+    L[j * m + j] = d;
+    for (int i = j + 1; i < m; ++i) {
+      double t = A[i * m + j];
+      for (int k = 0; k < j; ++k) t -= L[i * m + k] * L[j * m + k];
+      L[i * m + j] = t / d;
     }
   }
-  Mat A;
-  Vect p;
-  Rhs C;  ///< columns: A^-1 e_0 (values), A^-1 e_{1+d} (gradients)
-  Eigen::LLT<Mat> llt;
+  return true;
+}
+
+// A^-1 = L^-T L^-1 from the factor (LAPACK potri), full symmetric, into `inv`; `Li` is scratch.
+template <int M>
+void spd_inverse(const double* L, double* Li, double* inv, int m_runtime) {
+  const int m = extent<M>(m_runtime);
+  for (int j = 0; j < m; ++j) {
+    Li[j * m + j] = 1.0 / L[j * m + j];
+    for (int i = j + 1; i < m; ++i) {
+      double t = 0.0;
+      for (int k = j; k < i; ++k) t += L[i * m + k] * Li[k * m + j];
+      Li[i * m + j] = -t / L[i * m + i];
+    }
+  }
+  for (int i = 0; i < m; ++i) {
+    for (int j = 0; j <= i; ++j) {
+      double t = 0.0;
+      for (int k = i; k < m; ++k) t += Li[k * m + i] * Li[k * m + j];
+      inv[i * m + j] = t;
+      inv[j * m + i] = t;
+    }
+  }
+}
+
+// 1-norm (max column sum) of a symmetric matrix given by its lower triangle / in full.
+template <int M>
+double norm1_lower(const double* A, int m_runtime) {
+  const int m = extent<M>(m_runtime);
+  double best = 0.0;
+  for (int j = 0; j < m; ++j) {
+    double sum = 0.0;
+    for (int i = 0; i < m; ++i) sum += std::abs(i >= j ? A[i * m + j] : A[j * m + i]);
+    best = std::max(best, sum);
+  }
+  return best;
+}
+
+template <int M>
+double norm1_full(const double* A, int m_runtime) {
+  const int m = extent<M>(m_runtime);
+  double best = 0.0;
+  for (int j = 0; j < m; ++j) {
+    double sum = 0.0;
+    for (int i = 0; i < m; ++i) sum += std::abs(A[i * m + j]);
+    best = std::max(best, sum);
+  }
+  return best;
+}
+
+// ---------------------------------------------------------------------------------------
+// The kernel: one query, fixed (M = m) or dynamic (M = Eigen::Dynamic) size.
+
+template <int M>
+struct Workspace {
+  static constexpr bool fixed = M != Eigen::Dynamic;
+  static constexpr std::size_t cap = fixed ? static_cast<std::size_t>(M) : 0;
+  using Square = std::conditional_t<fixed, std::array<double, cap * cap>, std::vector<double>>;
+  using Column = std::conditional_t<fixed, std::array<double, cap>, std::vector<double>>;
+  explicit Workspace(int m) {
+    if constexpr (!fixed) {
+      const auto n = static_cast<std::size_t>(m);
+      A.resize(n * n);
+      L.resize(n * n);
+      Li.resize(n * n);
+      inv.resize(n * n);
+      p.resize(n);
+    }
+  }
+  Square A;    ///< moment matrix, lower triangle, row-major
+  Square L;    ///< Cholesky factor
+  Square Li;   ///< L^-1
+  Square inv;  ///< A^-1 (rows 0..Dim are all the fit needs: p(0) = e_0, dp/dz_d(0) = e_{1+d})
+  Column p;    ///< basis values at one node
 };
 
 // Weights w(d_k) of the support nodes into out.phi (overwritten by phi later); returns the
@@ -238,12 +321,16 @@ int weights_of(const Weight& weight, const Points<Dim>& nodes, const Vec<Dim>& x
 }
 
 // The rank-revealing fallback: SVD of A. Decides singular / ill_conditioned on the exact
-// 2-norm condition number and, if neither, solves for the needed columns of C.
-template <int Dim, int M>
-FitStatus solve_by_svd(Workspace<Dim, M>& ws, int m, int contributing, int columns, double max_condition,
+// 2-norm condition number and, if neither, puts rows 0..rows-1 of A^-1 into ws.inv.
+template <int M>
+FitStatus solve_by_svd(Workspace<M>& ws, int m, int contributing, int rows, double max_condition,
                        double& condition) {
-  using Mat = typename Workspace<Dim, M>::Mat;
-  const Eigen::JacobiSVD<Mat> svd(ws.A, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  using Mat = Eigen::Matrix<double, M, M>;
+  using Vect = Eigen::Matrix<double, M, 1>;
+  Mat A(m, m);
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j <= i; ++j) A(i, j) = A(j, i) = ws.A[static_cast<std::size_t>(i * m + j)];
+  const Eigen::JacobiSVD<Mat> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const auto& s = svd.singularValues();
   const double s_max = s(0);
   const double s_min = s(m - 1);
@@ -252,20 +339,20 @@ FitStatus solve_by_svd(Workspace<Dim, M>& ws, int m, int contributing, int colum
     return FitStatus::singular;
   }
   if (!(condition <= max_condition)) return FitStatus::ill_conditioned;
-  // C = V S^-1 U^T [e_0 .. e_columns-1]: rows 0..columns-1 of U, as columns.
-  const auto& U = svd.matrixU();
-  const auto& V = svd.matrixV();
-  for (int j = 0; j < columns; ++j) {
-    typename Workspace<Dim, M>::Vect t = U.row(j).transpose();
+  // Row j of the symmetric A^-1 is its column j: V S^-1 U^T e_j.
+  for (int j = 0; j < rows; ++j) {
+    Vect t = svd.matrixU().row(j).transpose();
     t.array() /= s.array();
-    ws.C.col(j).noalias() = V * t;
+    const Vect row = svd.matrixV() * t;
+    for (int i = 0; i < m; ++i) ws.inv[static_cast<std::size_t>(j * m + i)] = row(i);
   }
   return FitStatus::ok;
 }
 
 template <int Dim, int M, class EvalBasis>
-void fill(const Points<Dim>& nodes, const Vec<Dim>& x, const MlsOptions& options, int m, const EvalBasis& eval,
-          Workspace<Dim, M>& ws, ShapeFunctions<Dim>& out) {
+void fill(const Points<Dim>& nodes, const Vec<Dim>& x, const MlsOptions& options, int m_runtime,
+          const EvalBasis& eval, Workspace<M>& ws, ShapeFunctions<Dim>& out) {
+  const int m = extent<M>(m_runtime);
   const int n = static_cast<int>(out.index.size());
   const double inv_r = 1.0 / options.radius;
   out.resize(n, options.gradients);
@@ -275,40 +362,45 @@ void fill(const Points<Dim>& nodes, const Vec<Dim>& x, const MlsOptions& options
     out.status = FitStatus::too_few_neighbours;
     return;
   }
+  double* A = ws.A.data();
+  double* p = ws.p.data();
+  const double* inv = ws.inv.data();
 
-  // Moment matrix A = sum_i w_i p(z_i) p(z_i)^T of the shifted, scaled basis.
-  ws.A.setZero();
+  // Moment matrix A = sum_i w_i p(z_i) p(z_i)^T of the shifted, scaled basis (lower triangle).
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j <= i; ++j) A[i * m + j] = 0.0;
   for (int k = 0; k < n; ++k) {
     const double w = out.phi[k];
     if (w == 0.0) continue;
     const Vec<Dim> z = (nodes[static_cast<std::size_t>(out.index[static_cast<std::size_t>(k)])] - x) * inv_r;
-    eval(z, ws.p);
-    ws.A.noalias() += (w * ws.p) * ws.p.transpose();
+    eval(z, p);
+    // Fully unrolled for fixed m: p then stays in registers (a vectorised loop over a
+    // just-stored p stalls on store-to-load forwarding and costs twice as much).
+#pragma GCC unroll 64
+    for (int i = 0; i < m; ++i) {
+      const double wp = w * p[i];
+#pragma GCC unroll 64
+      for (int j = 0; j <= i; ++j) A[i * m + j] += wp * p[j];
+    }
   }
 
-  // p(0) = e_0 and dp/dz_d(0) = e_{1+d}: only these columns of A^-1 are needed. For degree 0
-  // there is no linear term and the diffuse gradient is 0 (C's extra columns stay 0).
-  const int columns = options.gradients ? std::min(m, Dim + 1) : 1;
-  ws.C.setZero();
-  const double trigger = std::min(1e8, options.max_condition / 100.0);
-  ws.llt.compute(ws.A);
-  bool cholesky = ws.llt.info() == Eigen::Success;
-  if (cholesky) {
-    const double rcond = ws.llt.rcond();
-    out.condition = rcond > 0.0 ? 1.0 / rcond : kInf;
-    cholesky = out.condition <= trigger;
+  // Rows 0..Dim of A^-1 (degree 0: row 0 only, the diffuse gradient is 0). Cholesky gives
+  // A^-1 and with it the exact 1-norm condition, an upper bound on the 2-norm one for a
+  // symmetric matrix: at or below min(1e8, max_condition) the fit is trusted as is; above,
+  // or if Cholesky fails, the SVD decides on the exact 2-norm condition.
+  const int rows = options.gradients ? std::min(m, Dim + 1) : 1;
+  bool cholesky_ok = cholesky<M>(A, ws.L.data(), m);
+  if (cholesky_ok) {
+    spd_inverse<M>(ws.L.data(), ws.Li.data(), ws.inv.data(), m);
+    out.condition = norm1_lower<M>(A, m) * norm1_full<M>(inv, m);
+    if (!std::isfinite(out.condition)) out.condition = kInf;
+    cholesky_ok = out.condition <= std::min(1e8, options.max_condition);
   }
-  if (cholesky) {
-    // Column 0 is always solved on its own, so phi is bitwise the same with or without
-    // gradients. Identity(m, Dim + 1) is [e_0 .. e_Dim] (degree 0: e_0 and zeros).
-    ws.C.col(0) = ws.llt.solve(Workspace<Dim, M>::Vect::Unit(m, 0));
-    if (options.gradients)
-      ws.C.template rightCols<Dim>() = ws.llt.solve(Workspace<Dim, M>::Rhs::Identity(m, Dim + 1).template rightCols<Dim>());
-    out.status = FitStatus::ok;
-  } else {
-    out.status = solve_by_svd(ws, m, out.neighbours, columns, options.max_condition, out.condition);
+  if (!cholesky_ok) {
+    out.status = solve_by_svd<M>(ws, m, out.neighbours, rows, options.max_condition, out.condition);
     if (out.status != FitStatus::ok) return;
   }
+  out.status = FitStatus::ok;
 
   // phi_i = w_i p(z_i)^T A^-1 e_0 (Eq. 26 with A^-1), grad_i = w_i p(z_i)^T A^-1 e_{1+d} / R.
   double check = 0.0;
@@ -319,13 +411,21 @@ void fill(const Points<Dim>& nodes, const Vec<Dim>& x, const MlsOptions& options
       continue;
     }
     const Vec<Dim> z = (nodes[static_cast<std::size_t>(out.index[static_cast<std::size_t>(k)])] - x) * inv_r;
-    eval(z, ws.p);
-    const double phi = w * ws.p.dot(ws.C.col(0));
+    eval(z, p);
+    double phi = 0.0;
+#pragma GCC unroll 64
+    for (int j = 0; j < m; ++j) phi += p[j] * inv[j];
+    phi *= w;
     out.phi[k] = phi;
     check += phi;
     if (options.gradients) {
       for (int d = 0; d < Dim; ++d) {
-        const double g = w * inv_r * ws.p.dot(ws.C.col(d + 1));
+        double g = 0.0;
+        if (d + 1 < rows) {
+#pragma GCC unroll 64
+          for (int j = 0; j < m; ++j) g += p[j] * inv[(d + 1) * m + j];
+        }
+        g *= w * inv_r;
         out.grad(k, d) = g;
         check += g;
       }
@@ -337,10 +437,8 @@ void fill(const Points<Dim>& nodes, const Vec<Dim>& x, const MlsOptions& options
 template <int Dim, int K>
 void fill_fixed(const Points<Dim>& nodes, const Vec<Dim>& x, const MlsOptions& options, ShapeFunctions<Dim>& out) {
   constexpr int M = FixedMonomials<Dim, K>::M;
-  Workspace<Dim, M> ws(M);
-  const auto eval = [](const Vec<Dim>& z, typename Workspace<Dim, M>::Vect& p) {
-    FixedMonomials<Dim, K>::evaluate(z, p);
-  };
+  Workspace<M> ws(M);
+  const auto eval = [](const Vec<Dim>& z, double* p) { FixedMonomials<Dim, K>::evaluate(z, p); };
   fill(nodes, x, options, M, eval, ws, out);
 }
 
@@ -348,9 +446,9 @@ template <int Dim>
 void fill_dynamic(const Points<Dim>& nodes, const Vec<Dim>& x, const MlsOptions& options,
                   const PolynomialBasis<Dim>& basis, ShapeFunctions<Dim>& out) {
   const int m = basis.size();
-  thread_local Workspace<Dim, Eigen::Dynamic> ws(0);
-  if (ws.A.rows() != m) ws = Workspace<Dim, Eigen::Dynamic>(m);
-  const auto eval = [&basis](const Vec<Dim>& z, Eigen::VectorXd& p) { basis.evaluate(z, p.data()); };
+  thread_local Workspace<Eigen::Dynamic> ws(0);
+  if (ws.p.size() != static_cast<std::size_t>(m)) ws = Workspace<Eigen::Dynamic>(m);
+  const auto eval = [&basis](const Vec<Dim>& z, double* p) { basis.evaluate(z, p); };
   fill(nodes, x, options, m, eval, ws, out);
 }
 

@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+
 #include "pdmls/core/error.hpp"
 #include "pdmls/fit/mls.hpp"
 #include "pdmls/geometry/lattice.hpp"
@@ -240,28 +242,79 @@ TEST(Mls, ShapeFunctionsAreInvariantUnderUniformScaling) {
   }
 }
 
-TEST(Mls, SvdFallbackGivesTheSameShapeFunctionsAsCholesky) {
+// The moment matrix rebuilt here from its definition, to check the reported condition numbers.
+template <int Dim>
+Eigen::MatrixXd moment_matrix(const Points<Dim>& nodes, const Vec<Dim>& x, const MlsOptions& options) {
+  const PolynomialBasis<Dim> basis(options.degree);
+  const auto m = basis.size();
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, m);
+  Eigen::VectorXd p(m);
+  for (const auto& node : nodes) {
+    const double r = (node - x).norm();
+    if (r > options.radius) continue;
+    basis.evaluate(((node - x) / options.radius).eval(), p.data());
+    A += options.weight(r / options.radius) * p * p.transpose();
+  }
+  return A;
+}
+
+double condition_1(const Eigen::MatrixXd& A) {
+  return A.cwiseAbs().colwise().sum().maxCoeff() * A.inverse().cwiseAbs().colwise().sum().maxCoeff();
+}
+
+double condition_2(const Eigen::MatrixXd& A) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A);
+  return svd.singularValues()(0) / svd.singularValues()(A.rows() - 1);
+}
+
+TEST(Mls, ReportedConditionIsThe1NormOrAfterTheSvdThe2Norm) {
   const auto nodes = lattice_points<2>(Vec<2>(0.0, 0.0), 0.1, {12, 12});
   MlsOptions options;
   options.degree = 2;
   options.radius = 0.3015;
   options.gradients = true;
   const Vec<2> x(0.53, 0.61);
+  const Eigen::MatrixXd A = moment_matrix<2>(nodes, x, options);
+  const double c1 = condition_1(A), c2 = condition_2(A);
+  ASSERT_LT(c2, 0.9 * c1);  // so that a max_condition between them is meaningful
+
   const auto cholesky = Mls<2>(nodes, options).shape_functions(x);
-  // A max_condition just above the true condition number forces the SVD path
-  // (it runs when the estimate exceeds max_condition / 100) yet leaves the fit ok.
-  options.max_condition = 50.0 * cholesky.condition;
+  EXPECT_NEAR(cholesky.condition, c1, 1e-10 * c1);
+  // Between the two: the 1-norm cannot prove the fit ok, the SVD runs and finds it ok.
+  options.max_condition = 0.5 * (c1 + c2);
   const auto svd = Mls<2>(nodes, options).shape_functions(x);
   EXPECT_EQ(svd.status, FitStatus::ok);
-  EXPECT_NE(svd.condition, cholesky.condition);  // exact 2-norm instead of the 1-norm estimate
+  EXPECT_NEAR(svd.condition, c2, 1e-10 * c2);
   EXPECT_LT((svd.phi - cholesky.phi).cwiseAbs().maxCoeff(), 1e-13);
   EXPECT_LT((svd.grad - cholesky.grad).cwiseAbs().maxCoeff(), 1e-11);
-  // and below the 2-norm condition number the same point is ill-conditioned
-  options.max_condition = 0.5 * svd.condition;
+  // Below the 2-norm condition the same point is ill-conditioned.
+  options.max_condition = 0.5 * c2;
   ShapeFunctions<2> ill;
   Mls<2>(nodes, options).shape_functions(x, ill);
   EXPECT_EQ(ill.status, FitStatus::ill_conditioned);
-  EXPECT_DOUBLE_EQ(ill.condition, svd.condition);
+  EXPECT_NEAR(ill.condition, c2, 1e-10 * c2);
+}
+
+TEST(Mls, ReportedConditionMatchesAnIndependentMomentMatrixIn1D2D3D) {
+  std::mt19937 rng(8U);
+  for (int degree = 1; degree <= 3; ++degree) {
+    MlsOptions options;
+    options.degree = degree;
+    options.weight = Weight{WeightKind::quartic_spline};
+    options.radius = 0.25;
+    const auto n1 = random_cloud<1>(rng, 100, constant<1>(kOffset), 1.0);
+    const auto n2 = random_cloud<2>(rng, 600, constant<2>(kOffset), 1.0);
+    const auto n3 = random_cloud<3>(rng, 1500, constant<3>(kOffset), 1.0);
+    const Vec<1> x1 = constant<1>(kOffset + 0.5);
+    const Vec<2> x2 = constant<2>(kOffset + 0.5);
+    const Vec<3> x3 = constant<3>(kOffset + 0.5);
+    const double c1 = condition_1(moment_matrix<1>(n1, x1, options));
+    const double c2 = condition_1(moment_matrix<2>(n2, x2, options));
+    const double c3 = condition_1(moment_matrix<3>(n3, x3, options));
+    EXPECT_NEAR(Mls<1>(n1, options).shape_functions(x1).condition, c1, 1e-9 * c1) << "degree " << degree;
+    EXPECT_NEAR(Mls<2>(n2, options).shape_functions(x2).condition, c2, 1e-9 * c2) << "degree " << degree;
+    EXPECT_NEAR(Mls<3>(n3, options).shape_functions(x3).condition, c3, 1e-9 * c3) << "degree " << degree;
+  }
 }
 
 TEST(Mls, ConditionOfTheScaledMomentMatrixIsModerate) {

@@ -41,9 +41,10 @@ struct ShapeFunctions {
   /// rows follow `index`; empty (0 rows) unless MlsOptions::gradients.
   Eigen::Map<GradMatrix> grad{nullptr, 0, Dim};
   int neighbours = 0;       ///< nodes with nonzero weight
-  /// Condition number of the scaled moment matrix: Eigen's 1-norm estimate `1 / LLT::rcond()`
-  /// when Cholesky is used, the exact 2-norm (SVD) when the rank-revealing fallback ran;
-  /// 0 if no moment matrix was formed (too few neighbours), +inf if it is exactly singular.
+  /// Condition number of the scaled moment matrix A: the 1-norm one, ||A||_1 ||A^-1||_1 (exact,
+  /// from the Cholesky inverse), when Cholesky settled the fit; the 2-norm one (SVD) when the
+  /// rank-revealing fallback ran. For symmetric A, cond_2 <= cond_1 <= m cond_2. 0 if no moment
+  /// matrix was formed (too few neighbours), +inf if it is exactly singular.
   double condition = 0.0;
   FitStatus status = FitStatus::ok;
 
@@ -72,18 +73,18 @@ struct ShapeFunctions {
 
 /// MLS over a fixed node set. The basis is p((x_i - x) / R), so the moment matrix
 /// A = P^T W P stays well conditioned whatever the node spacing and however far the nodes
-/// are from the origin; it is factorised by Cholesky, with a rank-revealing fallback
-/// (SVD) when Cholesky fails or the estimated condition number is large.
+/// are from the origin; it is factorised by Cholesky (which also gives A^-1 and its exact
+/// 1-norm condition), with a rank-revealing fallback (SVD) when Cholesky fails or that
+/// condition number exceeds min(1e8, max_condition).
 ///
 /// Status of one query, in the order tested:
-/// - too_few_neighbours: fewer nodes with w > 0 than basis terms (also for a non-finite x);
-/// - singular: Cholesky failed or was doubtful and the SVD of A has
-///   s_min <= eps * m * n * s_max (the first-order bound on the rounding error of forming A
-///   from n nodes), or the result is not finite;
+/// - too_few_neighbours: fewer nodes with w > 0 than basis terms m (also for a non-finite x);
+/// - singular: the SVD of A has s_min <= eps * m * n * s_max (the first-order bound on the
+///   rounding error of forming A from n weighted nodes), or the result is not finite;
 /// - ill_conditioned: cond_2(A) > max_condition;
-/// - ok otherwise. The SVD is only computed when Cholesky fails or its 1-norm estimate
-///   exceeds min(1e8, max_condition / 100), so the status near max_condition is decided on
-///   the exact 2-norm.
+/// - ok otherwise. Since cond_2 <= cond_1 for symmetric A, a Cholesky fit with
+///   cond_1 <= max_condition is ok under the 2-norm rule too, and anything above is decided
+///   by the SVD on the exact 2-norm.
 /// Degrees 0..3 run on fixed-size kernels (no heap use once `out` is warm); higher degrees
 /// use a per-thread workspace. The const methods may be called from several threads at once.
 template <int Dim>
