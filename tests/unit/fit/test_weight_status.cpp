@@ -62,7 +62,7 @@ TEST(Weight, ShiftedExponentialAndSplinesAreContinuousAtOne) {
 }
 
 TEST(Weight, ShiftedExponentialIsOneAtZeroAndAccurateForLargeAlpha) {
-  for (const double alpha : {0.05, 0.2, 0.4, 1.0, 3.0, 1e3, 1e6}) {
+  for (const double alpha : {0.01, 0.05, 0.2, 0.4, 1.0, 3.0, 1e3, 1e6}) {
     const Weight w{WeightKind::exponential_shifted, alpha};
     EXPECT_NEAR(w(0.0), 1.0, 1e-14) << "alpha " << alpha;
     // For large alpha the shifted exponential tends to 1 - d^2.

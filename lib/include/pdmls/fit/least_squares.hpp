@@ -26,7 +26,8 @@ enum class LsSolver {
 template <int Dim>
 class LeastSquaresFit {
  public:
-  /// Throws Error(input) if there are fewer nodes than basis terms or degree < 0.
+  /// Throws Error(input) if there are fewer nodes than basis terms, degree is outside
+  /// [0, PolynomialBasis::max_degree], max_condition <= 0 or a node is not finite.
   LeastSquaresFit(const Points<Dim>& nodes, int degree, LsSolver solver, double max_condition = 1e14);
 
   [[nodiscard]] int degree() const noexcept { return basis_.degree(); }
@@ -34,20 +35,28 @@ class LeastSquaresFit {
   /// Condition number (2-norm) of the matrix the solver works on:
   /// X = V^T V for normal equations, the (mapped) Vandermonde V for QR.
   [[nodiscard]] double condition() const noexcept { return condition_; }
-  /// ok, or singular / ill_conditioned (condition above max_condition or numerically rank deficient).
+  /// singular if that matrix is numerically rank deficient (s_min <= max(rows, cols) eps s_max,
+  /// Eigen's default rank threshold) or has a non-finite entry; else ill_conditioned if
+  /// condition() > max_condition; else ok.
   [[nodiscard]] FitStatus status() const noexcept { return status_; }
+  [[nodiscard]] double max_condition() const noexcept { return max_condition_; }
+  /// Number of nodes N (the length of phi and of the values).
+  [[nodiscard]] int node_count() const noexcept { return node_count_; }
 
   /// phi(x) (one entry per node, in node order). Throws Error(numerics) if status != ok.
   [[nodiscard]] Eigen::VectorXd shape_functions(const Vec<Dim>& x) const;
-  /// u^h(x) for nodal values u. Throws Error(numerics) if status != ok.
+  /// u^h(x) for nodal values u. Throws Error(numerics) if status != ok, Error(input) if
+  /// `values` does not have one entry per node.
   [[nodiscard]] double evaluate(const Vec<Dim>& x, const Eigen::VectorXd& values) const;
 
  private:
   PolynomialBasis<Dim> basis_;
   LsSolver solver_;
   Vec<Dim> centre_, half_width_;  ///< the map to [-1, 1]^Dim (mapped_qr only)
-  Eigen::MatrixXd pinv_;          ///< m x N: coefficients = pinv_ * u
+  Eigen::MatrixXd pinv_;          ///< m x N: coefficients = pinv_ * u (only formed when status is ok)
   double condition_ = 0.0;
+  double max_condition_ = 0.0;
+  int node_count_ = 0;
   FitStatus status_ = FitStatus::ok;
 };
 
