@@ -4,6 +4,8 @@ set output out
 f = data."/history.csv"
 set multiplot layout 2,1 title "Rod, x = 0.4991 m: LS and MLS reconstructions of the PD solution vs Eq. 30"
 set ylabel "u [mm]"
+set yrange [-0.65:0.95]
+set key top right horizontal
 set format x ""
 plot f using ($1*1e3):(column("x0.4991_analytic_m")*1e3) with lines ls 1 title "analytic (Eq. 30)", \
      f using ($1*1e3):(column("x0.4991_ls_m")*1e3) with lines ls 2 title "LS", \

@@ -161,8 +161,9 @@ ProbeFit RodVibrationStudy::fit_ls(double x, LsSolver solver) const {
       window.push_back(j);
       pts.push_back(nodes_[j]);
     }
-  require(static_cast<int>(window.size()) > p_.ls_degree, "--ls-degree {}: the LS window at x = {} m holds only {} nodes",
-          p_.ls_degree, x, window.size());
+  require(static_cast<int>(window.size()) > p_.ls_degree,
+          "--ls-degree {} with --radius-factor {}: the LS window at x = {} m holds {} nodes, the fit needs {}",
+          p_.ls_degree, p_.radius_factor, x, window.size(), p_.ls_degree + 1);
   const LeastSquaresFit<1> ls(pts, p_.ls_degree, solver);
   ProbeFit f{"ls", to_string(solver), window, Eigen::VectorXd(), static_cast<long>(window.size()), ls.condition(),
              to_string(ls.status())};
@@ -228,7 +229,7 @@ void RodVibrationStudy::output_results(const Provenance& provenance) const {
   const auto rows = static_cast<Eigen::Index>(time_.size());
   std::vector<std::string> columns{"time_s"};
   for (double x : p_.probes)
-    for (const char* what : {"analytic", "ls", "mls", "node"}) columns.push_back(fmt::format("x{}_{}_m", x, what));
+    for (const char* what : {"analytic", "ls", "mls", "node"}) columns.push_back(fmt::format("x{:.10g}_{}_m", x, what));
   CsvTable history(columns);
   CsvTable summary({"probe_x_m", "method", "max_abs_err_m", "rms_err_m", "recon_rms_err_m", "cpu_s"});
   CsvTable diagnostics({"probe_x_m", "method", "solver", "degree", "nodes", "condition", "status"});
@@ -260,7 +261,7 @@ void RodVibrationStudy::output_results(const Provenance& provenance) const {
       history << probe[0][s] << probe[2][s] << probe[3][s] << probe[1][s];
   }
   std::vector<std::string> node_columns{"time_s"};
-  for (int j : recorded_) node_columns.push_back(fmt::format("x{}_pd_m", nodes_[j][0]));
+  for (int j : recorded_) node_columns.push_back(fmt::format("x{:.10g}_pd_m", nodes_[j][0]));
   CsvTable nodal(node_columns);
   for (Eigen::Index s = 0; s < rows; ++s) {
     nodal.row() << time_[s];
@@ -299,13 +300,13 @@ int main(int argc, char** argv) {
   app->add_option("--youngs-modulus", r.youngs_modulus, "Young's modulus E [Pa]")->check(CLI::PositiveNumber);
   app->add_option("--density", r.density, "Density rho [kg/m^3]")->check(CLI::PositiveNumber);
   app->add_option("--initial-strain", r.initial_strain, "Initial uniform strain eps0 [-]");
-  app->add_flag("--surface-correction,!--no-surface-correction", r.surface_correction,
-                "Energy-method surface correction (on by default)");
+  add_switch(*app, "--surface-correction,!--no-surface-correction", r.surface_correction,
+             "Energy-method surface correction (on by default)");
   app->add_option("--dt", p.dt, "Time step [s]")->check(CLI::PositiveNumber);
   app->add_option("--steps", p.steps, "Number of time steps")->check(CLI::Range(1L, 1000000000L));
   app->add_option("--integrator", p.integrator, "Time integrator")
       ->check(CLI::IsMember({"velocity-verlet", "semi-implicit-euler"}));
-  app->add_flag("--allow-unstable", p.allow_unstable, "Run even if dt exceeds the stable step dt_crit");
+  add_switch(*app, "--allow-unstable", p.allow_unstable, "Run even if dt exceeds the stable step dt_crit");
   app->add_option("--probes", p.probes, "Probe positions x [m], comma separated")->delimiter(',');
   app->add_option("--analytic", p.analytic, "Analytic solution: closed-form (d'Alembert) or series (Eq. 30)")
       ->check(CLI::IsMember({"closed-form", "series"}));

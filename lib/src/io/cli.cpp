@@ -42,6 +42,10 @@ std::unique_ptr<CLI::App> make_app(const std::string& description, const std::st
   return app;
 }
 
+CLI::Option* add_switch(CLI::App& app, const std::string& names, bool& value, const std::string& help) {
+  return app.add_flag(names, value, help)->default_str(value ? "true" : "false");
+}
+
 Provenance provenance(const CLI::App& app, const std::string& study) {
   Provenance p;
   p.study = study;

@@ -18,6 +18,11 @@ namespace pdmls {
 /// Precedence: defaults < config file < command line. Unknown keys are errors.
 [[nodiscard]] std::unique_ptr<CLI::App> make_app(const std::string& description, const std::string& name);
 
+/// Adds an on/off switch (e.g. "--surface-correction,!--no-surface-correction") bound to
+/// `value`, recording its default so that provenance shows the value actually used
+/// (CLI11 alone reports an unset flag as false whatever its default).
+CLI::Option* add_switch(CLI::App& app, const std::string& names, bool& value, const std::string& help);
+
 /// Provenance of a run: the study name, the git revision, and every option of `app` as
 /// key=value (defaults included).
 [[nodiscard]] Provenance provenance(const CLI::App& app, const std::string& study);

@@ -64,6 +64,8 @@ class Body {
   [[nodiscard]] double bond_length(std::int64_t b) const noexcept { return length_[b]; }
   /// k_b = c fac G V_j / |xi_b| (see the class comment).
   [[nodiscard]] double bond_stiffness(std::int64_t b) const noexcept { return stiffness_[b]; }
+  /// False only for a bond broken by break_bonds().
+  [[nodiscard]] bool bond_intact(std::int64_t b) const noexcept { return intact_.empty() || intact_[b] != 0; }
   /// g_i,d of the surface correction (all 1 when it is off).
   [[nodiscard]] const Points<Dim>& surface_factors() const noexcept { return surface_factors_; }
 

@@ -1,0 +1,26 @@
+#pragma once
+/// @file
+/// The Jacobian of a body's force density: the (linearised) PD stiffness matrix.
+
+#include <Eigen/SparseCore>
+
+#include "pdmls/pd/body.hpp"
+
+namespace pdmls {
+
+/// d forces(u) / d u at the state u [N/m^4 per m]: for each intact bond b = (i, j) with
+/// deformed vector y (|y| = r, m = y / r), the block
+///   K_b = k_b [ (1 - |xi|/r) I + (|xi|/r) m m^T ]
+/// enters at (i, j) and with a minus sign at (i, i). At u = 0 it is k_b n n^T (n = xi/|xi|), so
+/// forces(u) ~ K u + b for small u. Rows of fixed points are zero (they feel no force), as in
+/// `Body::forces`. Entries are summed bond by bond in CSR order (deterministic).
+template <int Dim>
+[[nodiscard]] Eigen::SparseMatrix<double> tangent_stiffness(const Body<Dim>& body, const Dofs& u);
+
+/// The same at u = 0 (the linearised stiffness of small-displacement PD).
+template <int Dim>
+[[nodiscard]] Eigen::SparseMatrix<double> linear_stiffness(const Body<Dim>& body) {
+  return tangent_stiffness(body, Dofs::Zero(body.dofs()));
+}
+
+}  // namespace pdmls

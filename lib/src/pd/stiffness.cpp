@@ -1,0 +1,42 @@
+#include "pdmls/pd/stiffness.hpp"
+
+#include <vector>
+
+#include "pdmls/core/error.hpp"
+
+namespace pdmls {
+
+template <int Dim>
+Eigen::SparseMatrix<double> tangent_stiffness(const Body<Dim>& body, const Dofs& u) {
+  require(u.size() == body.dofs(), "tangent_stiffness: u has {} entries, the body {} DOFs", u.size(), body.dofs());
+  using Block = Eigen::Matrix<double, Dim, Dim>;
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<std::size_t>(2 * body.bond_count() * Dim * Dim));
+  const auto& x = body.points();
+  for (int i = 0; i < body.size(); ++i) {
+    if (body.is_fixed(i)) continue;
+    Block diagonal = Block::Zero();
+    for (std::int64_t b = body.bond_begin(i); b < body.bond_begin(i + 1); ++b) {
+      if (!body.bond_intact(b)) continue;
+      const int j = body.neighbour(b);
+      const Vec<Dim> y = (x[j] - x[i]) + (u.template segment<Dim>(Dim * j) - u.template segment<Dim>(Dim * i));
+      const double r = y.norm(), ratio = body.bond_length(b) / r;
+      const Vec<Dim> m = y / r;
+      const Block k = body.bond_stiffness(b) * ((1.0 - ratio) * Block::Identity() + ratio * (m * m.transpose()));
+      diagonal -= k;
+      for (int a = 0; a < Dim; ++a)
+        for (int c = 0; c < Dim; ++c) entries.emplace_back(Dim * i + a, Dim * j + c, k(a, c));
+    }
+    for (int a = 0; a < Dim; ++a)
+      for (int c = 0; c < Dim; ++c) entries.emplace_back(Dim * i + a, Dim * i + c, diagonal(a, c));
+  }
+  Eigen::SparseMatrix<double> K(body.dofs(), body.dofs());
+  K.setFromTriplets(entries.begin(), entries.end());
+  return K;
+}
+
+template Eigen::SparseMatrix<double> tangent_stiffness<1>(const Body<1>&, const Dofs&);
+template Eigen::SparseMatrix<double> tangent_stiffness<2>(const Body<2>&, const Dofs&);
+template Eigen::SparseMatrix<double> tangent_stiffness<3>(const Body<3>&, const Dofs&);
+
+}  // namespace pdmls
