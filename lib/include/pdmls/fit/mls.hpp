@@ -85,8 +85,9 @@ struct ShapeFunctions {
 /// - ok otherwise. Since cond_2 <= cond_1 for symmetric A, a Cholesky fit with
 ///   cond_1 <= max_condition is ok under the 2-norm rule too, and anything above is decided
 ///   by the SVD on the exact 2-norm.
-/// Degrees 0..3 run on fixed-size kernels (no heap use once `out` is warm); higher degrees
-/// use a per-thread workspace. The const methods may be called from several threads at once.
+/// No heap use once `out` is warm: degrees 0..3 run on fixed-size, fully unrolled kernels,
+/// higher degrees on a per-thread workspace (only their SVD fallback allocates). The const
+/// methods may be called from several threads at once, each with its own `out`.
 template <int Dim>
 class Mls {
  public:
