@@ -1,4 +1,5 @@
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 #include "pdmls/geometry/lattice.hpp"
 #include "pdmls/pd/body.hpp"
 #include "pdmls/pd/material.hpp"
+#include "pdmls/scenes/plate.hpp"
 
 namespace pdmls {
 namespace {
@@ -31,17 +33,23 @@ BodySetup<1> rod_setup(bool surface_correction, int real = 1000) {
 }
 
 BodySetup<2> plate_setup(bool surface_correction) {
-  const double dx = 0.01, delta = 3.015 * dx;
-  BodySetup<2> s;
-  s.points = centred_lattice_points<2>(dx, {100, 50});
-  s.volumes.assign(s.points.size(), dx * dx * dx);
-  s.spacing = dx;
-  s.horizon = delta;
-  s.micromodulus = micromodulus<2>(kE, delta, dx);
-  s.density = kRho;
-  s.youngs_modulus = kE;
-  s.surface_correction = surface_correction;
-  return s;
+  PlateScene plate;  // the paper's plate: 100 x 50 points, dx = 0.01 m, h = dx, delta = 3.015 dx
+  plate.surface_correction = surface_correction;
+  return plate.setup();
+}
+
+// Classical plane-stress strain energy density for the strain (exx, eyy, exy), nu = 1/3.
+double plane_stress_energy(double exx, double eyy, double exy) {
+  const double nu = bond_based_poisson_ratio<2>();
+  return kE / (2.0 * (1.0 - nu * nu)) * (exx * exx + eyy * eyy + 2.0 * nu * exx * eyy) + kE / (1.0 + nu) * exy * exy;
+}
+
+// u = e x for the symmetric strain e = [[exx, exy], [exy, eyy]].
+Dofs uniform_strain(const Points<2>& x, double exx, double eyy, double exy) {
+  Dofs u(2 * static_cast<Eigen::Index>(x.size()));
+  for (std::size_t i = 0; i < x.size(); ++i)
+    u.segment<2>(2 * static_cast<Eigen::Index>(i)) << exx * x[i][0] + exy * x[i][1], exy * x[i][0] + eyy * x[i][1];
+  return u;
 }
 
 template <int Dim>
@@ -104,13 +112,59 @@ TEST(Body, PlateBulkEnergyIsClassicalPlaneStress) {
       }
     }
   }
-  // Without the correction the bulk is ~16% too stiff in energy terms of the lattice sum.
+  // Any uniform strain, not only the two calibration states: the corrected bulk is classical
+  // plane stress to within the square lattice's anisotropy. Its family's fourth moments give
+  // sum fac |xi| n_x^2 n_y^2 / sum fac |xi| n_x^4 = 0.3356 instead of nu = 1/3, which makes shear
+  // 0.68% stiffer (3 x 0.3356) and the plate's own state (1, -1/3) 0.17% softer.
+  const Points<2>& x = plate.points();
+  const int centre = 25 * 100 + 50;
+  struct State { double exx, eyy, exy; } states[] = {{1, -1.0 / 3.0, 0}, {1, 1, 0}, {0, 0, 1}, {0.3, -0.7, 0.4}};
+  for (const State& e : states) {
+    const double w = plate.strain_energy_density(uniform_strain(x, eps * e.exx, eps * e.eyy, eps * e.exy))[centre];
+    EXPECT_NEAR(w / plane_stress_energy(eps * e.exx, eps * e.eyy, eps * e.exy), 1.0, 0.01)
+        << "strain (" << e.exx << ", " << e.eyy << ", " << e.exy << ")";
+  }
+  const double shear = plate.strain_energy_density(uniform_strain(x, 0, 0, eps))[centre];
+  EXPECT_NEAR(shear / plane_stress_energy(0, 0, eps), 3.0 * 0.33561, 2e-3);
+
+  // Without the correction the lattice sum stores 1/1.16 of the classical energy in the bulk.
   const Body<2> raw(plate_setup(false));
   const Eigen::VectorXd w_raw = raw.strain_energy_density(uniaxial(raw, 0, eps));
-  const int centre = 25 * 100 + 50;
   EXPECT_NEAR(plate.surface_factors()[centre][0], classical / w_raw[centre], 1e-12);
   EXPECT_GT(plate.surface_factors()[centre][0], 1.1);
   EXPECT_LT(plate.surface_factors()[centre][0], 1.2);
+}
+
+// The micromodulus c = 9E / (pi h delta^3) is the continuum value: the uncorrected lattice sum
+// at a bulk point approaches the classical plane-stress energy as the horizon spans more
+// points (m = delta / dx), for any strain; the deficit at m = 3.015 is what the surface
+// correction's bulk factor 1.16 makes up.
+TEST(Body, UncorrectedBulkEnergyTendsToClassicalAsTheHorizonGrows) {
+  const double eps = 1e-3;
+  double previous = 0.0;
+  for (const double m : {3.015, 6.015, 12.015, 20.015}) {
+    const int n = 2 * static_cast<int>(m) + 3;  // the centre point has a full family
+    PlateScene small;
+    small.points_x = small.points_y = n;
+    small.surface_correction = false;
+    BodySetup<2> s = small.setup();
+    s.horizon = m * small.dx;
+    s.micromodulus = micromodulus<2>(kE, s.horizon, small.thickness());
+    const Body<2> body(s);
+    const int centre = (n / 2) * n + n / 2;
+    const double w = body.strain_energy_density(uniform_strain(body.points(), eps, 0, 0))[centre];
+    const double ratio = w / plane_stress_energy(eps, 0, 0);
+    EXPECT_GT(ratio, previous) << "m = " << m;
+    previous = ratio;
+    if (m == 3.015) {
+      EXPECT_NEAR(ratio, 0.8608, 1e-3);
+    }
+    if (m == 20.015) {
+      EXPECT_NEAR(ratio, 1.0, 0.03);  // the lattice sum's deficit falls off like 1/m
+      const double shear = body.strain_energy_density(uniform_strain(body.points(), 0, 0, eps))[centre];
+      EXPECT_NEAR(shear / plane_stress_energy(0, 0, eps), 1.0, 0.04);
+    }
+  }
 }
 
 TEST(Body, PlateFamiliesHave28BulkNeighbours) {
@@ -119,6 +173,52 @@ TEST(Body, PlateFamiliesHave28BulkNeighbours) {
   EXPECT_EQ(plate.bond_begin(centre + 1) - plate.bond_begin(centre), 28);
   // Corner: 3 along each edge and (1,1), (1,2), (2,1), (2,2).
   EXPECT_EQ(plate.bond_begin(1) - plate.bond_begin(0), 10);
+}
+
+// NOTES, Scene 2: a bond at angle theta uses [cos^2 theta / gx^2 + sin^2 theta / gy^2]^(-1/2) with
+// gx = (gx_i + gx_j) / 2 etc. Evaluated here the book's way (theta from atan) at the corner,
+// where gx and gy differ most.
+TEST(Body, PlateBondFactorIsTheEllipseInterpolationOfNotes) {
+  const BodySetup<2> s = plate_setup(true);
+  const Body<2> plate(s);
+  const Body<2> raw(plate_setup(false));
+  const auto& g = plate.surface_factors();
+  int checked = 0;
+  for (const int i : {0, 1, 101, 2550}) {
+    for (std::int64_t b = plate.bond_begin(i); b < plate.bond_begin(i + 1); ++b) {
+      const int j = plate.neighbour(b);
+      const Vec<2> d = s.points[j] - s.points[i];
+      const double theta = std::abs(d[0]) < 1e-10 ? std::numbers::pi / 2 : std::atan(std::abs(d[1]) / std::abs(d[0]));
+      const double gx = 0.5 * (g[i][0] + g[j][0]), gy = 0.5 * (g[i][1] + g[j][1]);
+      const double c2 = std::cos(theta) * std::cos(theta), s2 = std::sin(theta) * std::sin(theta);
+      const double expected = 1.0 / std::sqrt(c2 / (gx * gx) + s2 / (gy * gy));
+      ASSERT_NEAR(plate.bond_stiffness(b) / raw.bond_stiffness(b), expected, 1e-13) << "bond " << i << "-" << j;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 50);
+  EXPECT_GT(std::abs(g[0][0] - g[0][1]), 0.0);  // the factors at the corner differ by axis
+  EXPECT_GT(std::abs(g[1][0] - g[1][1]), 0.1);
+}
+
+TEST(Body, PlateFamiliesEqualABruteForceSearch) {
+  const BodySetup<2> s = plate_setup(false);
+  const Body<2> plate(s);
+  const double d2 = s.horizon * s.horizon;
+  std::int64_t bonds = 0;
+  for (int i = 0; i < plate.size(); ++i) {
+    std::vector<int> brute;
+    for (int j = 0; j < plate.size(); ++j)
+      if (j != i && (s.points[j] - s.points[i]).squaredNorm() <= d2) brute.push_back(j);
+    std::vector<int> family;
+    for (std::int64_t b = plate.bond_begin(i); b < plate.bond_begin(i + 1); ++b) {
+      family.push_back(plate.neighbour(b));
+      ASSERT_DOUBLE_EQ(plate.bond_length(b), (s.points[plate.neighbour(b)] - s.points[i]).norm());
+    }
+    ASSERT_EQ(family, brute) << "point " << i;
+    bonds += static_cast<std::int64_t>(brute.size());
+  }
+  EXPECT_EQ(plate.bond_count(), bonds);
 }
 
 TEST(Body, InternalForcesConserveMomentumAndAreAntisymmetric) {

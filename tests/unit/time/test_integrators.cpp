@@ -1,4 +1,5 @@
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -126,6 +127,40 @@ TEST(Relax, ConvergesToTheStaticSolution) {
   EXPECT_EQ(observed, r.steps);
   EXPECT_EQ(static_cast<long>(r.residual_history.size()), r.steps + 1);
   for (int d = 0; d < 3; ++d) EXPECT_NEAR(u[d], m.b[d] / m.k[d], 1e-9);
+}
+
+// Two steps of the recurrence of NOTES (Scene 2), written out by hand: the first half-step
+// velocity, the damping from the local stiffness estimate, its clamp at 1.9, and u += dt vhalf.
+TEST(Relax, FollowsTheBookRecurrenceStepByStep) {
+  Oscillators m;
+  m.k = Eigen::Vector3d(1.0, 2.0, 3.0);
+  m.b = Eigen::Vector3d(1.0, -1.0, 0.5);
+  for (const double lambda : {4.0, 0.5}) {  // damping below 2, and clamped from above 2 to 1.9
+    const double dt = 0.7;
+    const Eigen::Array3d k = m.k.array(), b = m.b.array();
+    const Eigen::Array3d f0 = b;  // u0 = 0
+    const Eigen::Array3d v1 = dt * f0 / (2.0 * lambda);
+    const Eigen::Array3d u1 = dt * v1;
+    const Eigen::Array3d f1 = b - k * u1;
+    const double ratio = (-(u1 * u1 * (f1 / lambda - f0 / lambda) / (dt * v1))).sum() / (u1 * u1).sum();
+    double cn = ratio > 0.0 ? 2.0 * std::sqrt(ratio) : 0.0;
+    if (cn > 2.0) cn = 1.9;
+    EXPECT_EQ(cn == 1.9, lambda == 0.5);
+    const Eigen::Array3d v2 = ((2.0 - cn * dt) * v1 + 2.0 * dt * f1 / lambda) / (2.0 + cn * dt);
+    const Eigen::Array3d u2 = u1 + dt * v2;
+
+    Dofs u = Dofs::Zero(3);
+    AdrOptions opt;
+    opt.mass = lambda;
+    opt.dt = dt;
+    opt.max_steps = 2;
+    std::vector<Dofs> seen;
+    const auto r = relax(m, u, opt, [&](long, const Dofs& uu, double) { seen.push_back(uu); });
+    ASSERT_EQ(seen.size(), 3U);
+    EXPECT_LT((seen[1].array() - u1).abs().maxCoeff(), 1e-15);
+    EXPECT_LT((u.array() - u2).abs().maxCoeff(), 1e-15) << "lambda " << lambda;
+    EXPECT_NEAR(r.residual, (m.b - m.k.cwiseProduct(u)).norm() / m.b.norm(), 1e-15);
+  }
 }
 
 TEST(Relax, RejectsBadOptionsAndAZeroLoad) {
