@@ -1,0 +1,249 @@
+// Plate tension: 2D bond-based PD solved by adaptive dynamic relaxation, read by 2D MLS.
+//
+// Reproduces the paper's Sec. 4.3 (Figs. 6-7): a free 1 m x 0.5 m plate (100 x 50 points, h = dx,
+// delta = 3.015 dx) pulled by 200 MPa as body forces on one column of points at each end, relaxed
+// by 3000 steps of the book's ADR; u and the strain between the nodes come from MLS (quadratic,
+// cubic spline, R = delta) and are compared with Eq. 31. Beyond the paper: the same equations
+// solved directly (Newton, sparse Cholesky) give ADR's own convergence error, and the MLS fit of
+// the analytic nodal field gives the reconstruction error alone.
+//
+// Sample runs:
+//   build/bin/plate_tension
+//   build/bin/plate_tension --probes 0.253,0.123,0.495,0.005 --mls-degree 3 --tol 1e-8
+//   build/bin/plate_tension --no-surface-correction --out /tmp/plate_no_sc
+//
+// Outputs (folder --out, default reports/data/plate_tension):
+//   probe_history.csv  step, residual (||F + b|| / ||b||), and per probe P = x<x>_y<y>:
+//                      P_ux_m, P_uy_m (MLS of the ADR state), P_ux_analytic_m, P_uy_analytic_m
+//   summary.csv        probe_x_m,probe_y_m,quantity,value,analytic,rel_err,recon_rel_err,direct_rel_err: quantity
+//                      ux [m], uy [m], exx, eyy; rel_err = fit / Eq. 31 - 1 for the MLS fit of ADR's u,
+//                      recon_ for the fit of Eq. 31's nodal u, direct_ for the direct solve's u
+//   field.csv          x_m,y_m,ux_m,uy_m,exx,eyy,exy and their errors against Eq. 31 (*_err) on a lattice
+//                      --field-refinement times finer spanning the nodes (empty where the fit is not ok)
+//   nodes.csv          x_m,y_m,bx_N_m3 and u of ADR, of the direct solve and of Eq. 31 at every node
+//   solvers.csv        solver,steps,residual,max_abs_diff_to_direct_m,wall_s (adr, direct)
+
+#include <algorithm>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "pdmls/core/timer.hpp"
+#include "pdmls/fit/mls.hpp"
+#include "pdmls/geometry/lattice.hpp"
+#include "pdmls/io/cli.hpp"
+#include "pdmls/io/output_files.hpp"
+#include "pdmls/pd/static_solution.hpp"
+#include "pdmls/scenes/plate.hpp"
+#include "pdmls/time/adaptive_dynamic_relaxation.hpp"
+
+using namespace pdmls;
+
+namespace {
+
+struct Params {
+  PlateScene plate;               // the paper's plate: points, dx, delta, E, p, surface correction
+  long steps = 3000;              // ADR steps
+  double tol = 0.0;               // stop ADR once the residual is below it (0: all steps)
+  std::vector<double> probes{0.253, 0.123};  // x1,y1,x2,y2,... [m]
+  int mls_degree = 2;
+  std::string weight = "cubic-spline";
+  double alpha = 0.4;
+  double radius_factor = 1.0;     // support radius R = radius_factor * delta
+  int field_refinement = 4;
+  std::string out = "reports/data/plate_tension";
+};
+
+// u_x, u_y, eps_xx, eps_yy, eps_xy of an MLS fit of a nodal displacement field.
+using Fitted = Eigen::Matrix<double, 5, 1>;
+Fitted fitted(const ShapeFunctions<2>& sf, const Dofs& u) {
+  const Eigen::Matrix2d h = sf.vector_gradient(u);
+  return (Fitted() << sf.vector_value(u), h(0, 0), h(1, 1), 0.5 * (h(0, 1) + h(1, 0))).finished();
+}
+
+// fit / Eq. 31 - 1 (> 0: larger in magnitude than Eq. 31, i.e. too soft); empty where Eq. 31 is 0.
+std::optional<double> rel(double fit, double exact) {
+  return exact == 0.0 ? std::nullopt : std::optional<double>((fit - exact) / exact);
+}
+
+class PlateTensionStudy {
+ public:
+  explicit PlateTensionStudy(const Params& p) : p_(p), body_(p.plate.body()) {}
+  void setup();
+  void run();
+  void output_results(const Provenance& provenance) const;
+
+ private:
+  [[nodiscard]] Fitted exact(const Vec<2>& x) const {  // Eq. 31
+    return (Fitted() << p_.plate.analytic().displacement(x), p_.plate.analytic().strain(), 0.0).finished();
+  }
+
+  Params p_;
+  Body<2> body_;
+  std::optional<Mls<2>> mls_;
+  Points<2> probes_;
+  std::vector<ShapeFunctions<2>> probe_fits_;
+  Dofs u_, exact_u_;
+  StaticSolution direct_;
+  AdrResult adr_;
+  std::vector<Eigen::Vector2d> history_;  // per step and probe: fitted u_x, u_y
+  double adr_s_ = 0.0, direct_s_ = 0.0;
+};
+
+// 1. Validate the options and build the MLS fits at the probes (they depend only on geometry).
+void PlateTensionStudy::setup() {
+  require(p_.tol >= 0.0, "--tol must be >= 0, got {}", p_.tol);
+  require(!p_.probes.empty() && p_.probes.size() % 2 == 0,
+          "--probes takes x,y pairs [m]: got {} numbers", p_.probes.size());
+  mls_.emplace(body_.points(), MlsOptions{.degree = p_.mls_degree, .weight = Weight::parse(p_.weight, p_.alpha),
+                                          .radius = p_.radius_factor * p_.plate.horizon(), .gradients = true});
+  for (std::size_t k = 0; k < p_.probes.size(); k += 2) {
+    const Vec<2> x(p_.probes[k], p_.probes[k + 1]);
+    require(p_.plate.contains(x), "--probes: ({}, {}) m lies outside the plate [{}, {}] x [{}, {}] m", x[0], x[1],
+            -0.5 * p_.plate.length(), 0.5 * p_.plate.length(), -0.5 * p_.plate.width(), 0.5 * p_.plate.width());
+    ShapeFunctions<2> sf;
+    mls_->shape_functions(x, sf);
+    if (sf.status != FitStatus::ok)  // a radius too small for the basis is a bad option, not bad luck
+      fail_input("--radius-factor {}: MLS at probe ({}, {}) m is {} ({} nodes with weight for {} basis terms, "
+                 "condition {:.3g})", p_.radius_factor, x[0], x[1], to_string(sf.status), sf.neighbours,
+                 mls_->basis().size(), sf.condition);
+    probes_.push_back(x);
+    probe_fits_.push_back(std::move(sf));
+  }
+  exact_u_ = p_.plate.analytic_displacement();
+}
+
+// 2. Relax the plate by ADR (the paper), keeping the fitted probe displacements per step,
+//    then solve the same equations directly (the reference for ADR's convergence).
+void PlateTensionStudy::run() {
+  AdrOptions opt;
+  opt.max_steps = p_.steps;
+  opt.tol = p_.tol;
+  opt.mass = p_.plate.adr_mass(opt.dt);
+  u_ = Dofs::Zero(body_.dofs());
+  const double start = wall_seconds();
+  adr_ = relax(body_, u_, opt, [&](long step, const Dofs& u, double residual) {
+    for (const auto& sf : probe_fits_) history_.push_back(sf.vector_value(u));
+    if (step % std::max(1L, p_.steps / 10) == 0 && wall_seconds() - start > 2.0)
+      fmt::print(stderr, "  ADR step {}/{}: residual {:.3e}\n", step, p_.steps, residual);
+  });
+  adr_s_ = wall_seconds() - start;
+  direct_ = solve_static(body_);
+  direct_s_ = wall_seconds() - start - adr_s_;
+  fmt::print("PD plate: {} points, {} bonds; ADR {} steps, residual {:.3e}, {:.2f} s; direct: {} Newton steps, "
+             "residual {:.3e}, {:.2f} s\n", body_.size(), body_.bond_count(), adr_.steps, adr_.residual, adr_s_,
+             direct_.iterations, direct_.residual, direct_s_);
+}
+
+// 3. Fits against Eq. 31 at the probes and on the fine grid; nodal fields; write the CSVs whole.
+void PlateTensionStudy::output_results(const Provenance& provenance) const {
+  const std::size_t np = probes_.size();
+  std::vector<std::string> columns{"step", "residual"};
+  for (const auto& x : probes_)
+    for (const char* what : {"ux", "uy", "ux_analytic", "uy_analytic"})
+      columns.push_back(fmt::format("x{:.10g}_y{:.10g}_{}_m", x[0], x[1], what));
+  CsvTable history(columns);
+  for (std::size_t s = 0; s < adr_.residual_history.size(); ++s) {
+    history.row() << static_cast<long>(s) << adr_.residual_history[s];
+    for (std::size_t k = 0; k < np; ++k) history << history_[s * np + k][0] << history_[s * np + k][1]
+                                                 << exact(probes_[k])[0] << exact(probes_[k])[1];
+  }
+  CsvTable summary({"probe_x_m", "probe_y_m", "quantity", "value", "analytic", "rel_err", "recon_rel_err",
+                    "direct_rel_err"});
+  for (std::size_t k = 0; k < np; ++k) {
+    const Fitted v = fitted(probe_fits_[k], u_), e = exact(probes_[k]);
+    const Fitted r = fitted(probe_fits_[k], exact_u_), d = fitted(probe_fits_[k], direct_.u);
+    const char* names[] = {"ux", "uy", "exx", "eyy"};
+    for (int q = 0; q < 4; ++q) {
+      summary.row() << probes_[k][0] << probes_[k][1] << names[q] << v[q] << e[q] << rel(v[q], e[q])
+                    << rel(r[q], e[q]) << rel(d[q], e[q]);
+      fmt::print("probe ({}, {}) {:>3} = {:.5e} (Eq. 31 {:.5e}): rel err {:.3e}, recon {:.1e}, direct {:.3e}\n",
+                 probes_[k][0], probes_[k][1], names[q], v[q], e[q], rel(v[q], e[q]).value_or(0.0),
+                 rel(r[q], e[q]).value_or(0.0), rel(d[q], e[q]).value_or(0.0));
+    }
+  }
+  // The field on a lattice refinement times finer than the nodes' one, over the nodes' extent.
+  CsvTable field({"x_m", "y_m", "ux_m", "uy_m", "exx", "eyy", "exy", "ux_err_m", "uy_err_m", "exx_err", "eyy_err",
+                  "exy_err"});
+  const int r = p_.field_refinement;
+  const Points<2> grid = lattice_points<2>(body_.points().front(), p_.plate.dx / r,
+                                           {r * (p_.plate.points_x - 1) + 1, r * (p_.plate.points_y - 1) + 1});
+  std::vector<std::optional<Fitted>> fits(grid.size());
+#pragma omp parallel
+  {
+    ShapeFunctions<2> sf;
+#pragma omp for schedule(static)
+    for (std::size_t k = 0; k < grid.size(); ++k) {
+      mls_->shape_functions(grid[k], sf);
+      if (sf.status == FitStatus::ok) fits[k] = fitted(sf, u_);
+    }
+  }
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    const Fitted e = exact(grid[k]);
+    field.row() << grid[k][0] << grid[k][1];
+    for (int q = 0; q < 5; ++q) field << (fits[k] ? std::optional<double>((*fits[k])[q]) : std::nullopt);
+    for (int q = 0; q < 5; ++q) field << (fits[k] ? std::optional<double>((*fits[k])[q] - e[q]) : std::nullopt);
+  }
+  CsvTable nodes({"x_m", "y_m", "bx_N_m3", "ux_m", "uy_m", "ux_direct_m", "uy_direct_m", "ux_analytic_m",
+                  "uy_analytic_m"});
+  for (int i = 0; i < body_.size(); ++i) {
+    nodes.row() << body_.points()[i][0] << body_.points()[i][1] << body_.body_force()[2 * i];
+    for (const Dofs* u : {&u_, &direct_.u, &exact_u_}) nodes << (*u)[2 * i] << (*u)[2 * i + 1];
+  }
+  const double diff = (u_ - direct_.u).cwiseAbs().maxCoeff(), scale = direct_.u.cwiseAbs().maxCoeff();
+  CsvTable solvers({"solver", "steps", "residual", "max_abs_diff_to_direct_m", "wall_s"});
+  solvers.row() << "adr" << adr_.steps << adr_.residual << diff << adr_s_;
+  solvers.row() << "direct" << static_cast<long>(direct_.iterations) << direct_.residual << 0.0 << direct_s_;
+  Provenance prov = provenance;
+  prov.notes.push_back(fmt::format("analytic: Eq. 31 with nu = 1/3; direct: Newton on the tangent stiffness, rigid "
+                                   "modes removed by a local constraint (constraint force {:.1e})",
+                                   direct_.constraint_force));
+  OutputFiles out(p_.out);
+  out.add("probe_history.csv", history.str(prov));
+  out.add("summary.csv", summary.str(prov));
+  out.add("field.csv", field.str(prov));
+  out.add("nodes.csv", nodes.str(prov));
+  out.add("solvers.csv", solvers.str(prov));
+  for (const auto& path : out.commit()) fmt::print("wrote {}\n", path.string());
+  const auto not_ok = std::count(fits.begin(), fits.end(), std::nullopt);
+  if (not_ok > 0) fmt::print(stderr, "warning: MLS not ok at {} of {} field points\n", not_ok, grid.size());
+  // Self-check: ADR has converged to the direct solution of the same equations.
+  fmt::print("self-check (ADR within 1e-6 of the direct solve: max nodal difference {:.2e} of max |u| {:.3e}): {}\n",
+             diff, scale, diff < 1e-6 * scale ? "PASS" : "FAIL");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Params p;
+  auto app = make_app("Plate tension (paper Sec. 4.3, Figs. 6-7): 2D PD + ADR + MLS at non-nodal points",
+                      "plate_tension");
+  auto& s = p.plate;
+  app->add_option("--points-x", s.points_x, "PD points along x (length = points-x * dx)")->check(CLI::Range(4, 100000));
+  app->add_option("--points-y", s.points_y, "PD points along y (width = points-y * dx)")->check(CLI::Range(4, 100000));
+  app->add_option("--dx", s.dx, "Point spacing = thickness h [m]")->check(CLI::PositiveNumber);
+  app->add_option("--horizon-factor", s.horizon_factor, "Horizon delta / dx")->check(CLI::Range(1.0, 10.0));
+  app->add_option("--youngs-modulus", s.youngs_modulus, "Young's modulus E [Pa]")->check(CLI::PositiveNumber);
+  app->add_option("--stress", s.stress, "Applied tension p [Pa], body force +-p/dx on the end columns");
+  add_switch(*app, "--surface-correction,!--no-surface-correction", s.surface_correction,
+             "Energy-method surface correction (on by default)");
+  app->add_option("--steps", p.steps, "ADR steps (the paper: 3000)")->check(CLI::Range(1L, 100000000L));
+  app->add_option("--tol", p.tol, "Stop ADR once ||F + b|| / ||b|| < tol (0: run all steps)");
+  app->add_option("--probes", p.probes, "Probe points x1,y1,x2,y2,... [m]")->delimiter(',');
+  app->add_option("--mls-degree", p.mls_degree, "MLS basis degree (1 linear, 2 quadratic, 3 cubic)")
+      ->check(CLI::Range(1, 3));
+  app->add_option("--weight", p.weight, "MLS weight function")
+      ->check(CLI::IsMember({"exponential", "exponential-shifted", "cubic-spline", "quartic-spline"}));
+  app->add_option("--alpha", p.alpha, "Exponential weight parameter alpha")->check(CLI::PositiveNumber);
+  app->add_option("--radius-factor", p.radius_factor, "MLS support radius R / delta")->check(CLI::PositiveNumber);
+  app->add_option("--field-refinement", p.field_refinement, "Field grid spacing = dx / this")
+      ->check(CLI::Range(1, 20));
+  app->add_option("--out", p.out, "Output folder");
+  return run_main(*app, argc, argv, [&] {
+    fmt::print("{}\n", options_line(*app));
+    PlateTensionStudy study(p);
+    study.setup();
+    study.run();
+    study.output_results(provenance(*app, "plate_tension"));
+  });
+}
