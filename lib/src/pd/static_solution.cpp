@@ -18,6 +18,32 @@ Vec<Dim> centroid(const Points<Dim>& points) {
   return c / static_cast<double>(points.size());
 }
 
+// A = V K(u) + s C C^T with K = -d forces / du and s the mean diagonal of V K; the rows and
+// columns of fixed DOFs hold s alone (du = 0 there). `patch`: the DOFs where C is nonzero. Returns s.
+template <int Dim>
+double assemble(const Body<Dim>& body, const Dofs& u, const Eigen::VectorXd& volume, const Eigen::MatrixXd& C,
+                const std::vector<Eigen::Index>& patch, Eigen::SparseMatrix<double>& A) {
+  const Eigen::SparseMatrix<double> J = tangent_stiffness(body, u);
+  auto fixed = [&](Eigen::Index dof) { return body.is_fixed(static_cast<int>(dof / Dim)); };
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<std::size_t>(J.nonZeros()) + patch.size() * patch.size());
+  double diagonal = 0.0;
+  for (Eigen::Index k = 0; k < J.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(J, k); it; ++it) {
+      if (fixed(it.row()) || fixed(it.col())) continue;
+      entries.emplace_back(it.row(), it.col(), -volume[it.row()] * it.value());
+      if (it.row() == it.col()) diagonal -= volume[it.row()] * it.value();
+    }
+  const double s = diagonal / static_cast<double>(J.rows());
+  for (Eigen::Index k = 0; k < J.rows(); ++k)
+    if (fixed(k)) entries.emplace_back(k, k, s);
+  for (Eigen::Index a : patch)
+    for (Eigen::Index b : patch) entries.emplace_back(a, b, s * C.row(a).dot(C.row(b)));
+  A.resize(J.rows(), J.cols());
+  A.setFromTriplets(entries.begin(), entries.end());
+  return s;
+}
+
 }  // namespace
 
 template <int Dim>
@@ -69,9 +95,7 @@ StaticSolution solve_static(const Body<Dim>& body, const StaticOptions& opt) {
             "no static solution",
             s.load_imbalance);
     C = Eigen::MatrixXd::Zero(n, R.cols());  // the rows of R at the points near the centroid
-    Vec<Dim> c = Vec<Dim>::Zero();
-    for (const auto& x : body.points()) c += x;
-    c /= static_cast<double>(body.size());
+    const Vec<Dim> c = centroid(body.points());
     for (int i = 0; i < body.size(); ++i)
       if ((body.points()[i] - c).norm() <= body.horizon())
         C.template middleRows<Dim>(Dim * i) = R.template middleRows<Dim>(Dim * i);
@@ -95,26 +119,9 @@ StaticSolution solve_static(const Body<Dim>& body, const StaticOptions& opt) {
     s.converged = s.residual < opt.tol;
     if (s.converged || step == opt.max_iterations) break;
 
-    // A = V K + s C C^T with K = -d forces / du; fixed DOFs become s du = 0.
-    const Eigen::SparseMatrix<double> J = tangent_stiffness(body, s.u);
-    std::vector<Eigen::Triplet<double>> entries;
-    entries.reserve(static_cast<std::size_t>(J.nonZeros()) + patch.size() * patch.size());
-    double diagonal = 0.0;
-    for (Eigen::Index k = 0; k < J.outerSize(); ++k)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(J, k); it; ++it) {
-        if (body.is_fixed(static_cast<int>(it.row() / Dim)) || body.is_fixed(static_cast<int>(it.col() / Dim))) continue;
-        entries.emplace_back(it.row(), it.col(), -volume[it.row()] * it.value());
-        if (it.row() == it.col()) diagonal -= volume[it.row()] * it.value();
-      }
-    const double scale = diagonal / static_cast<double>(n);
-    for (int i = 0; i < body.size(); ++i)
-      if (body.is_fixed(i))
-        for (int d = 0; d < Dim; ++d) entries.emplace_back(Dim * i + d, Dim * i + d, scale);
-    for (Eigen::Index a : patch)
-      for (Eigen::Index b : patch) entries.emplace_back(a, b, scale * C.row(a).dot(C.row(b)));
-    Eigen::SparseMatrix<double> A(n, n);
-    A.setFromTriplets(entries.begin(), entries.end());
-    if (step == 0) llt.analyzePattern(A);  // same pattern every step: order once
+    Eigen::SparseMatrix<double> A;
+    const double scale = assemble(body, s.u, volume, C, patch, A);
+    if (step == 0) llt.analyzePattern(A);  // the same pattern every step: order once
     llt.factorize(A);
     if (llt.info() != Eigen::Success)
       fail_numerics("solve_static: the stiffness is not positive definite at Newton step {} "

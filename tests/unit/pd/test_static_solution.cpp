@@ -60,8 +60,11 @@ TEST(SolveStatic, FixedPointsHoldTheBodyWithoutAConstraint) {
   const StaticSolution s = solve_static(body);
   EXPECT_TRUE(s.converged);
   EXPECT_EQ(s.rigid_modes, 0);
-  for (int i = 0; i < body.size(); ++i)
-    if (body.is_fixed(i)) EXPECT_EQ(s.u.segment<2>(2 * i).norm(), 0.0);
+  for (int i = 0; i < body.size(); ++i) {
+    if (body.is_fixed(i)) {
+      EXPECT_EQ(s.u.segment<2>(2 * i).norm(), 0.0);
+    }
+  }
   EXPECT_GT(s.u[2 * 11], 0.0);
 }
 

@@ -42,8 +42,9 @@ struct StaticSolution {
 
 /// Solves F(u) + b = 0 (forces() of the body, body force included) from u = 0 by Newton's
 /// method: K(u) du = F(u) + b with K = -d forces / du (pd/stiffness.hpp), each step a sparse
-/// Cholesky solve. The equations are multiplied by the point volumes V_i (force balance per
-/// point), which makes K symmetric for any volumes.
+/// Cholesky solve of the tangent at the current u (a tangent frozen at u = 0 was tried: on the
+/// plate its residual rose again after two steps). The equations are
+/// multiplied by the point volumes V_i (force balance per point), which makes K symmetric.
 ///
 /// A body with fixed points is held by them (their DOFs stay 0). A free body (no fixed point)
 /// has the rigid-body modes R of rigid_body_modes() in the null space of K. They are removed
