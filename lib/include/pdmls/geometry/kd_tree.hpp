@@ -3,6 +3,7 @@
 /// Radius search over a fixed point set (nanoflann kd-tree), with results in a canonical order.
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -32,6 +33,19 @@ class KdTree {
     const double r2 = r * r;
     Collector<Visit> collector{q, r2, data_->points, visit};
     data_->tree.radiusSearchCustomCallback(q.data(), collector, nanoflann::SearchParams(32, 0.0F, false));
+  }
+
+  /// The min(k, size()) points nearest to `q`, nearest first, into `index` and their squared
+  /// distances into `squared_distance` (both resized). Among equally distant points the
+  /// choice is the tree's, fixed for a given point set.
+  void nearest(const Vec<Dim>& q, int k, std::vector<int>& index, std::vector<double>& squared_distance) const {
+    require(k > 0, "KdTree::nearest: k must be positive, got {}", k);
+    const auto want = static_cast<std::size_t>(std::min(k, size()));
+    std::vector<std::uint32_t> found(want);
+    squared_distance.resize(want);
+    const auto n = data_->tree.knnSearch(q.data(), want, found.data(), squared_distance.data());
+    squared_distance.resize(n);
+    index.assign(found.begin(), found.begin() + static_cast<std::ptrdiff_t>(n));
   }
 
   /// Indices of the points with `|x_j - q| <= r`, ascending, into `out` (cleared first).
