@@ -134,16 +134,41 @@ LeastSquaresFit<Dim>::LeastSquaresFit(const Points<Dim>& nodes, int degree, LsSo
 }
 
 template <int Dim>
-Eigen::VectorXd LeastSquaresFit<Dim>::shape_functions(const Vec<Dim>& x) const {
-  if (status_ != FitStatus::ok) {
-    fail_numerics(
-        "LeastSquaresFit: the degree-{} fit by {} on {} nodes is {}: condition number {:.3e} of {} (max_condition {:.3e}); "
-        "use mapped-qr or a lower degree",
-        degree(), to_string(solver_), node_count_, to_string(status_), condition_,
-        solver_ == LsSolver::normal_equations ? "X = V^T V" : "the mapped Vandermonde matrix V", max_condition_);
+void LeastSquaresFit<Dim>::require_ok() const {
+  if (status_ == FitStatus::ok) return;
+  fail_numerics(
+      "LeastSquaresFit: the degree-{} fit by {} on {} nodes is {}: condition number {:.3e} of {} (max_condition {:.3e}); "
+      "use mapped-qr or a lower degree",
+      degree(), to_string(solver_), node_count_, to_string(status_), condition_,
+      solver_ == LsSolver::normal_equations ? "X = V^T V" : "the mapped Vandermonde matrix V", max_condition_);
+}
+
+template <int Dim>
+void LeastSquaresFit<Dim>::basis_at(const Vec<Dim>& x, double* p, double* dp) const {
+  const Vec<Dim> z = (x - centre_).cwiseQuotient(half_width_);
+  if (dp == nullptr) {
+    basis_.evaluate(z, p);
+    return;
   }
+  basis_.evaluate_with_gradient(z, p, dp);
+  const int m = basis_.size();
+  for (int d = 0; d < Dim; ++d)  // dz_d/dx_d = 1 / half_width_d
+    for (int k = 0; k < m; ++k) dp[d * m + k] /= half_width_[d];
+}
+
+template <int Dim>
+Eigen::MatrixXd LeastSquaresFit<Dim>::coefficients(const Eigen::MatrixXd& values) const {
+  require_ok();
+  require(values.rows() == node_count_, "LeastSquaresFit::coefficients: {} rows of values given for {} nodes",
+          values.rows(), node_count_);
+  return pinv_ * values;
+}
+
+template <int Dim>
+Eigen::VectorXd LeastSquaresFit<Dim>::shape_functions(const Vec<Dim>& x) const {
+  require_ok();
   Eigen::VectorXd p(basis_.size());
-  basis_.evaluate((x - centre_).cwiseQuotient(half_width_).eval(), p.data());
+  basis_at(x, p.data());
   return pinv_.transpose() * p;
 }
 

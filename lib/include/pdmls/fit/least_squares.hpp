@@ -43,6 +43,17 @@ class LeastSquaresFit {
   /// Number of nodes N (the length of phi and of the values).
   [[nodiscard]] int node_count() const noexcept { return node_count_; }
 
+  /// Number of basis terms m.
+  [[nodiscard]] int terms() const noexcept { return basis_.size(); }
+  /// The polynomial coefficients for each column of `values` (one row per node; e.g. one
+  /// column per field and time step): m x columns, with u^h(x) = p(x)^T a for p from `basis_at`.
+  /// So many series cost one product with the m x N solution operator, then O(m) per point.
+  /// Throws Error(numerics) if status != ok, Error(input) if values.rows() != node_count().
+  [[nodiscard]] Eigen::MatrixXd coefficients(const Eigen::MatrixXd& values) const;
+  /// The fit's basis at x into p[0..m) and, if `dp` is not null, its derivatives in x
+  /// (through the map to [-1, 1] for mapped-qr) into dp[d * m + k]. Allocation-free.
+  void basis_at(const Vec<Dim>& x, double* p, double* dp = nullptr) const;
+
   /// phi(x) (one entry per node, in node order). Throws Error(numerics) if status != ok.
   [[nodiscard]] Eigen::VectorXd shape_functions(const Vec<Dim>& x) const;
   /// u^h(x) for nodal values u. Throws Error(numerics) if status != ok, Error(input) if
@@ -50,6 +61,8 @@ class LeastSquaresFit {
   [[nodiscard]] double evaluate(const Vec<Dim>& x, const Eigen::VectorXd& values) const;
 
  private:
+  void require_ok() const;  ///< throws Error(numerics) naming the status if it is not ok
+
   PolynomialBasis<Dim> basis_;
   LsSolver solver_;
   Vec<Dim> centre_, half_width_;  ///< the map to [-1, 1]^Dim (mapped_qr only)

@@ -1,0 +1,107 @@
+#include "pdmls/fit/reconstruction.hpp"
+
+#include <algorithm>
+
+#include "pdmls/core/error.hpp"
+
+namespace pdmls {
+namespace {
+
+Reconstruction sized(std::size_t queries, Eigen::Index series, Eigen::Index gradient_columns) {
+  Reconstruction r;
+  const auto q = static_cast<Eigen::Index>(queries);
+  r.values = SeriesMatrix::Zero(q, series);
+  r.gradients = SeriesMatrix::Zero(q, gradient_columns);
+  r.neighbours.assign(queries, 0);
+  r.condition.assign(queries, 0.0);
+  r.status.assign(queries, FitStatus::ok);
+  return r;
+}
+
+}  // namespace
+
+int Reconstruction::first_failure() const noexcept {
+  const auto it = std::find_if(status.begin(), status.end(), [](FitStatus s) { return s != FitStatus::ok; });
+  return it == status.end() ? -1 : static_cast<int>(it - status.begin());
+}
+
+template <int Dim>
+Reconstruction reconstruct(const Mls<Dim>& mls, const Points<Dim>& queries, const SeriesMatrix& values) {
+  require(values.rows() == static_cast<Eigen::Index>(mls.nodes().size()),
+          "reconstruct: {} rows of values for {} nodes", values.rows(), mls.nodes().size());
+  const bool gradients = mls.options().gradients;
+  const Eigen::Index series = values.cols();
+  Reconstruction r = sized(queries.size(), series, gradients ? Dim * series : 0);
+  const auto count = static_cast<long>(queries.size());
+#pragma omp parallel
+  {
+    ShapeFunctions<Dim> sf;  // one per thread, warm after its first query
+#pragma omp for schedule(dynamic, 256)
+    for (long q = 0; q < count; ++q) {
+      const auto qi = static_cast<std::size_t>(q);
+      mls.shape_functions(queries[qi], sf);
+      r.neighbours[qi] = sf.neighbours;
+      r.condition[qi] = sf.condition;
+      r.status[qi] = sf.status;
+      if (sf.status != FitStatus::ok) continue;
+      double* out = r.values.data() + q * series;
+      double* grad = gradients ? r.gradients.data() + q * Dim * series : nullptr;
+      for (std::size_t k = 0; k < sf.index.size(); ++k) {
+        const auto kk = static_cast<Eigen::Index>(k);
+        const double* v = values.data() + static_cast<Eigen::Index>(sf.index[k]) * series;
+        const double phi = sf.phi[kk];
+        for (Eigen::Index c = 0; c < series; ++c) out[c] += phi * v[c];
+        if (grad == nullptr) continue;
+        for (Eigen::Index c = 0; c < series; ++c)
+          for (int d = 0; d < Dim; ++d) grad[c * Dim + d] += sf.grad(kk, d) * v[c];
+      }
+    }
+  }
+  return r;
+}
+
+template <int Dim>
+Reconstruction reconstruct(const LeastSquaresFit<Dim>& fit, const Points<Dim>& queries, const SeriesMatrix& values,
+                           bool gradients) {
+  require(values.rows() == fit.node_count(), "reconstruct: {} rows of values for {} nodes", values.rows(),
+          fit.node_count());
+  const Eigen::Index series = values.cols();
+  Reconstruction r = sized(queries.size(), series, gradients ? Dim * series : 0);
+  std::fill(r.neighbours.begin(), r.neighbours.end(), fit.node_count());
+  std::fill(r.condition.begin(), r.condition.end(), fit.condition());
+  std::fill(r.status.begin(), r.status.end(), fit.status());
+  if (fit.status() != FitStatus::ok) return r;
+  const Eigen::MatrixXd a = fit.coefficients(Eigen::MatrixXd(values));  // m x series
+  const int m = fit.terms();
+  const auto count = static_cast<long>(queries.size());
+#pragma omp parallel
+  {
+    std::vector<double> p(static_cast<std::size_t>(m)), dp(static_cast<std::size_t>(m) * Dim);
+#pragma omp for schedule(static)
+    for (long q = 0; q < count; ++q) {
+      fit.basis_at(queries[static_cast<std::size_t>(q)], p.data(), gradients ? dp.data() : nullptr);
+      for (Eigen::Index c = 0; c < series; ++c) {
+        double value = 0.0;
+        for (int k = 0; k < m; ++k) value += p[static_cast<std::size_t>(k)] * a(k, c);
+        r.values(q, c) = value;
+        for (int d = 0; gradients && d < Dim; ++d) {
+          double g = 0.0;
+          for (int k = 0; k < m; ++k) g += dp[static_cast<std::size_t>(d * m + k)] * a(k, c);
+          r.gradients(q, c * Dim + d) = g;
+        }
+      }
+    }
+  }
+  return r;
+}
+
+#define PDMLS_RECONSTRUCT(Dim)                                                                                      \
+  template Reconstruction reconstruct<Dim>(const Mls<Dim>&, const Points<Dim>&, const SeriesMatrix&);             \
+  template Reconstruction reconstruct<Dim>(const LeastSquaresFit<Dim>&, const Points<Dim>&, const SeriesMatrix&, \
+                                           bool);
+PDMLS_RECONSTRUCT(1)
+PDMLS_RECONSTRUCT(2)
+PDMLS_RECONSTRUCT(3)
+#undef PDMLS_RECONSTRUCT
+
+}  // namespace pdmls
