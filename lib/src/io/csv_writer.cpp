@@ -1,6 +1,7 @@
 #include "pdmls/io/csv_writer.hpp"
 
 #include <cmath>
+#include <iterator>
 #include <set>
 
 #include <fmt/format.h>
@@ -50,13 +51,13 @@ CsvTable& CsvTable::operator<<(double value) {
     fail_numerics("CsvTable: non-finite value {} in column '{}' of row {}", value,
                   cell_ < columns_.size() ? columns_[cell_] : std::string("?"), rows_);
   next_cell();
-  body_ += format_number(value);
+  fmt::format_to(std::back_inserter(body_), "{}", value);  // as format_number, without a temporary string
   return *this;
 }
 
 CsvTable& CsvTable::operator<<(long value) {
   next_cell();
-  body_ += fmt::format("{}", value);
+  fmt::format_to(std::back_inserter(body_), "{}", value);
   return *this;
 }
 
@@ -78,6 +79,7 @@ std::string CsvTable::str(const Provenance& provenance) const {
   require(rows_ == 0 || cell_ == columns_.size(), "CsvTable: last row {} has {} of {} cells", rows_, cell_,
           columns_.size());
   std::string out = provenance.header();
+  out.reserve(out.size() + body_.size() + 64 * columns_.size() + 2);
   for (std::size_t c = 0; c < columns_.size(); ++c) {
     if (c > 0) out += ',';
     out += columns_[c];

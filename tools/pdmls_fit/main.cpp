@@ -1,0 +1,465 @@
+// pdmls-fit: a PD code's nodal output reconstructed at any point, by moving least squares
+// (MLS) or global least squares (LS).
+//
+// The PD solve runs wherever it runs best (LAMMPS pair_style peri/pmb under MPI when it
+// outgrows one machine, a pdmls study, any other code); pdmls-fit reads its nodes and fields
+// from a CSV table or a LAMMPS `dump custom` text file (one or many timesteps: a time history)
+// and evaluates every field, and with --derivatives its first derivatives, at query points
+// from a CSV file or a regular grid. Shape functions depend only on the node positions, so
+// they are computed once per query and applied to every field and every timestep.
+//
+// Sample runs:
+//   build/bin/pdmls-fit nodes.csv --coords x,y --fields ux,uy --grid 0:1:101,0:0.5:51 -o fit.csv
+//   build/bin/pdmls-fit bar.dump --fields c_u[1],c_u[2],c_u[3] --queries probes.csv --derivatives -o -
+//   build/bin/pdmls-fit rod.csv --coords x --fields u --method ls --degree 6 --grid 0:1:1001 -o ls.csv
+//
+// Output: one CSV (-o FILE, or - for stdout), written whole once every query is done, or not
+// at all; its columns are documented in --help (kColumnsHelp below).
+
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <optional>
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include "pdmls/core/timer.hpp"
+#include "pdmls/fit/reconstruction.hpp"
+#include "pdmls/geometry/nearest_neighbours.hpp"
+#include "pdmls/io/cli.hpp"
+#include "pdmls/io/csv_reader.hpp"
+#include "pdmls/io/lammps_dump.hpp"
+#include "pdmls/io/output_files.hpp"
+
+using namespace pdmls;
+
+namespace {
+
+constexpr const char* kColumnsHelp = R"(
+Output columns, one row per query point (and per timestep for a LAMMPS dump, timestep-major):
+  timestep, time          LAMMPS input only: the dump's timestep (time if the dump has ITEM: TIME)
+  <coords>                the query point, under the --coords names
+  <fields>                each fitted field, under its own name
+  d<field>_d<coord>       with --derivatives: first derivative of each field along each coordinate
+                          (MLS: diffuse derivative, the gradient of the local fit; exact for
+                          polynomials up to --degree, like the values)
+  neighbours              MLS: nodes with nonzero weight in the support; LS: all nodes
+  condition               MLS: condition number of the scaled moment matrix; LS: of the fit's
+                          matrix (empty if none was formed or it is singular)
+  status                  ok | too_few_neighbours | singular | ill_conditioned
+A query whose status is not ok stops the run (exit 3) unless --on-failure=flag, which writes it
+with empty value cells. Grid points are ordered with the first coordinate varying fastest.
+Exit codes: 0 ok, 2 bad input (files, columns, values, options, coincident nodes), 3 numerics.
+)";
+
+struct Params {
+  std::string input;
+  std::string format = "auto";
+  std::vector<std::string> coords, fields;
+  std::string positions = "reference";
+  std::string queries, grid;
+  std::string method = "mls";
+  int degree = 2;
+  std::string weight = "cubic-spline";
+  double alpha = 0.4;
+  double radius = 0.0;          // absolute support radius [coordinate units]; 0: use radius_factor
+  double radius_factor = 3.015;  // R / h, h = median nearest-node distance (the paper's R = delta)
+  std::string ls_solver = "mapped-qr";
+  double max_condition = 1e12;
+  bool derivatives = false;
+  std::string on_failure = "error";
+  int threads = 0;
+  std::string out;
+};
+
+// One timestep of nodal data (a CSV file is one frame without a timestep).
+struct Frame {
+  long timestep = 0;
+  std::optional<double> time;
+  std::vector<double> coords;  // nodes x Dim, row-major
+  std::vector<double> fields;  // nodes x fields, row-major
+  std::vector<long> lines;     // source line of each node
+};
+
+struct Nodes {
+  std::string source;
+  bool lammps = false;
+  std::vector<long> ids;  // LAMMPS atom ids (empty for CSV)
+  std::vector<Frame> frames;
+  [[nodiscard]] std::size_t count() const { return frames.front().lines.size(); }
+  [[nodiscard]] std::string label(const Frame& f, std::size_t i) const {
+    return lammps ? fmt::format("atom id {} ({}:{})", ids[i], source, f.lines[i])
+                  : fmt::format("row {}:{}", source, f.lines[i]);
+  }
+};
+
+struct Queries {
+  std::vector<double> coords;  // queries x Dim
+  std::string source;          // the CSV file, or empty for a grid
+  std::vector<long> lines;     // CSV lines
+  std::vector<int> counts;     // grid points per axis
+  [[nodiscard]] std::string label(std::size_t q) const {
+    if (!source.empty()) return fmt::format("query {}:{}", source, lines[q]);
+    std::string s = fmt::format("grid point {} (", q);
+    for (std::size_t d = 0, rest = q; d < counts.size(); rest /= static_cast<std::size_t>(counts[d]), ++d)
+      s += fmt::format("{}{}", d ? ", " : "", rest % static_cast<std::size_t>(counts[d]));
+    return s + ")";
+  }
+};
+
+std::string format_point(const double* x, std::size_t dim) {
+  std::string s = "(";
+  for (std::size_t d = 0; d < dim; ++d) s += fmt::format("{}{}", d ? ", " : "", x[d]);
+  return s + ")";
+}
+
+bool looks_like_lammps_dump(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.find_first_not_of(" \t\r") != std::string::npos) return line.rfind("ITEM:", 0) == 0;
+  return false;
+}
+
+// 1. Nodes and fields, by column name, from a CSV file or every timestep of a LAMMPS dump.
+Nodes read_nodes(const Params& p) {
+  Nodes n;
+  n.source = p.input;
+  n.lammps = p.format == "lammps" || (p.format == "auto" && looks_like_lammps_dump(p.input));
+  const std::size_t nc = p.coords.size(), nf = p.fields.size();
+  if (!n.lammps) {
+    const CsvFile csv = CsvFile::read(p.input);
+    Frame f;
+    f.coords.resize(csv.rows() * nc);
+    f.fields.resize(csv.rows() * nf);
+    for (std::size_t c = 0; c < nc + nf; ++c) {
+      const auto v = csv.numbers(c < nc ? p.coords[c] : p.fields[c - nc]);
+      auto& dst = c < nc ? f.coords : f.fields;
+      const std::size_t stride = c < nc ? nc : nf, k = c < nc ? c : c - nc;
+      for (std::size_t i = 0; i < v.size(); ++i) dst[i * stride + k] = v[i];
+    }
+    for (std::size_t i = 0; i < csv.rows(); ++i) f.lines.push_back(csv.line(i));
+    require(!f.lines.empty(), "{}: no data rows", p.input);
+    n.frames.push_back(std::move(f));
+    return n;
+  }
+  std::vector<std::string> wanted = p.coords;
+  wanted.insert(wanted.end(), p.fields.begin(), p.fields.end());
+  const LammpsDump dump = LammpsDump::read(p.input, wanted);
+  n.ids = dump.ids();
+  for (const auto& d : dump.frames()) {
+    Frame f{d.timestep, d.time, {}, {}, d.atom_lines};
+    for (std::size_t a = 0; a < dump.atoms(); ++a) {
+      const double* row = d.values.data() + a * (nc + nf);
+      f.coords.insert(f.coords.end(), row, row + nc);
+      f.fields.insert(f.fields.end(), row + nc, row + nc + nf);
+    }
+    n.frames.push_back(std::move(f));
+  }
+  return n;
+}
+
+// 2. Query points: a CSV file (the --coords columns) or a grid "x0:x1:n,y0:y1:n,...".
+Queries read_queries(const Params& p) {
+  Queries q;
+  const std::size_t dim = p.coords.size();
+  if (!p.queries.empty()) {
+    const CsvFile csv = CsvFile::read(p.queries);
+    q.source = p.queries;
+    q.coords.resize(csv.rows() * dim);
+    for (std::size_t d = 0; d < dim; ++d) {
+      const auto v = csv.numbers(p.coords[d]);
+      for (std::size_t i = 0; i < v.size(); ++i) q.coords[i * dim + d] = v[i];
+    }
+    for (std::size_t i = 0; i < csv.rows(); ++i) q.lines.push_back(csv.line(i));
+    require(!q.lines.empty(), "{}: no query rows", p.queries);
+    return q;
+  }
+  std::vector<std::array<double, 2>> range;
+  std::size_t start = 0, total = 1;
+  for (std::size_t d = 0; d < dim; ++d) {
+    const std::size_t stop = std::min(p.grid.find(',', start), p.grid.size());
+    const std::string axis = p.grid.substr(start, stop - start);
+    start = stop + 1;
+    const auto c1 = axis.find(':'), c2 = axis.find(':', c1 == std::string::npos ? c1 : c1 + 1);
+    double lo = 0.0, hi = 0.0, count = 0.0;
+    const bool ok = c2 != std::string::npos && axis.find(':', c2 + 1) == std::string::npos &&
+                    !parse_finite_number(axis.substr(0, c1), lo) &&
+                    !parse_finite_number(axis.substr(c1 + 1, c2 - c1 - 1), hi) &&
+                    !parse_finite_number(axis.substr(c2 + 1), count) && count >= 1 && count <= 1e8 &&
+                    count == static_cast<int>(count) && (count > 1 || lo == hi);
+    require(ok, "--grid '{}': axis {} ('{}') must be x0:x1:n with finite x0, x1 and an integer 1 <= n <= 1e8 "
+            "(n = 1 needs x0 = x1)", p.grid, d + 1, axis);
+    q.counts.push_back(static_cast<int>(count));
+    range.push_back({lo, hi});
+    total *= static_cast<std::size_t>(count);
+  }
+  require(start > p.grid.size(), "--grid '{}': {} axes for {} coordinates ({})", p.grid,
+          std::count(p.grid.begin(), p.grid.end(), ',') + 1, dim, fmt::join(p.coords, ","));
+  require(total <= 100'000'000, "--grid '{}': {} points, at most 1e8 are allowed", p.grid, total);
+  q.coords.resize(total * dim);
+  for (std::size_t i = 0; i < total; ++i)
+    for (std::size_t d = 0, rest = i; d < dim; rest /= static_cast<std::size_t>(q.counts[d]), ++d) {
+      const auto k = static_cast<double>(rest % static_cast<std::size_t>(q.counts[d]));
+      const double n1 = q.counts[d] - 1;
+      q.coords[i * dim + d] = q.counts[d] == 1 ? range[d][0] : range[d][0] + k * (range[d][1] - range[d][0]) / n1;
+    }
+  return q;
+}
+
+template <int Dim>
+Points<Dim> points_of(const std::vector<double>& flat) {
+  Points<Dim> pts(flat.size() / Dim);
+  for (std::size_t i = 0; i < pts.size(); ++i) pts[i] = Eigen::Map<const Vec<Dim>>(flat.data() + i * Dim);
+  return pts;
+}
+
+template <int Dim>
+class FitTool {
+ public:
+  FitTool(const Params& p, Nodes nodes, Queries queries)
+      : p_(p), nodes_(std::move(nodes)), queries_(std::move(queries)), points_(points_of<Dim>(queries_.coords)) {}
+  void run();
+  void output_results(Provenance provenance) const;
+
+ private:
+  struct Group {            // frames fitted on the same node positions
+    std::vector<std::size_t> frames;
+    Reconstruction fit;
+  };
+  void fit_group(Group& g);
+  [[noreturn]] void fail_query(const Group& g, std::size_t q) const;
+
+  Params p_;
+  Nodes nodes_;
+  Queries queries_;
+  Points<Dim> points_;
+  std::vector<Group> groups_;
+  double spacing_ = 0.0, radius_ = 0.0, fit_s_ = 0.0;
+};
+
+// 3. Group the timesteps by node positions (all of them for --positions reference), fit each group.
+template <int Dim>
+void FitTool<Dim>::run() {
+  const auto& frames = nodes_.frames;
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    const bool same = f > 0 && (p_.positions == "reference" || frames[f].coords == frames[f - 1].coords);
+    if (!same) groups_.emplace_back();
+    groups_.back().frames.push_back(f);
+  }
+  const double start = wall_seconds();
+  for (auto& g : groups_) fit_group(g);
+  fit_s_ = wall_seconds() - start;
+}
+
+template <int Dim>
+void FitTool<Dim>::fit_group(Group& g) {
+  const Frame& first = nodes_.frames[g.frames.front()];
+  Points<Dim> nodes = points_of<Dim>(first.coords);
+  const std::string when = nodes_.lammps ? fmt::format(" (positions of timestep {})", first.timestep) : "";
+  require(nodes.size() >= 2, "{}: {} node{}: a fit needs at least two", nodes_.source, nodes.size(), when);
+  const auto nn = nearest_neighbours(KdTree<Dim>(nodes));
+  if (nn.coincident_first >= 0) {
+    const auto a = static_cast<std::size_t>(nn.coincident_first), b = static_cast<std::size_t>(nn.coincident_second);
+    fail_input("{}: two nodes at the same position {}{}: {} and {}; remove one of them", nodes_.source,
+               format_point(nodes[a].data(), Dim), when, nodes_.label(first, a), nodes_.label(first, b));
+  }
+  if (groups_.front().frames == g.frames) {  // the radius is fixed by the first positions
+    spacing_ = nn.median();
+    radius_ = p_.radius > 0.0 ? p_.radius : p_.radius_factor * spacing_;
+  }
+  const std::size_t nf = p_.fields.size(), n = nodes.size();
+  SeriesMatrix values(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(g.frames.size() * nf));
+  for (std::size_t k = 0; k < g.frames.size(); ++k)
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t c = 0; c < nf; ++c)
+        values(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k * nf + c)) =
+            nodes_.frames[g.frames[k]].fields[i * nf + c];
+  if (p_.method == "mls") {
+    MlsOptions o;
+    o.degree = p_.degree;
+    o.weight = Weight::parse(p_.weight, p_.alpha);
+    o.radius = radius_;
+    o.max_condition = p_.max_condition;
+    o.gradients = p_.derivatives;
+    g.fit = reconstruct(Mls<Dim>(std::move(nodes), o), points_, values);
+  } else {
+    const LeastSquaresFit<Dim> ls(nodes, p_.degree, parse_ls_solver(p_.ls_solver), p_.max_condition);
+    g.fit = reconstruct(ls, points_, values, p_.derivatives);
+  }
+  const int bad = g.fit.first_failure();
+  if (bad >= 0 && p_.on_failure == "error") fail_query(g, static_cast<std::size_t>(bad));
+}
+
+template <int Dim>
+void FitTool<Dim>::fail_query(const Group& g, std::size_t q) const {
+  const std::string at = fmt::format("{} at {}{}", queries_.label(q), format_point(points_[q].data(), Dim),
+                                     nodes_.lammps ? fmt::format(", timestep {}", nodes_.frames[g.frames[0]].timestep)
+                                                   : "");
+  const auto status = g.fit.status[q];
+  const int terms = PolynomialBasis<Dim>(p_.degree).size();
+  if (p_.method == "ls")
+    fail_numerics("{}: the global degree-{} LS fit ({}) on {} nodes is {}: condition number {:.3e} (--max-condition "
+                  "{:.3e}); lower --degree or use --ls-solver mapped-qr",
+                  at, p_.degree, p_.ls_solver, g.fit.neighbours[q], to_string(status), g.fit.condition[q],
+                  p_.max_condition);
+  const double cond = g.fit.condition[q];
+  fail_numerics("{}: {}: {} nodes with nonzero weight within radius {:.6g} for {} basis terms (degree {} in {}D){}; "
+                "use a larger --radius/--radius-factor or a lower --degree, or --on-failure=flag to write every query "
+                "with its status",
+                at, to_string(status), g.fit.neighbours[q], radius_, terms, p_.degree, Dim,
+                cond > 0.0 ? fmt::format(", moment matrix condition number {:.3e} (--max-condition {:.3e})", cond,
+                                         p_.max_condition)
+                           : "");
+}
+
+// 4. One CSV: per timestep (LAMMPS) and query, the point, the fields, the derivatives, the diagnostics.
+template <int Dim>
+void FitTool<Dim>::output_results(Provenance provenance) const {
+  std::vector<std::string> columns;
+  const bool has_time = nodes_.lammps && std::all_of(nodes_.frames.begin(), nodes_.frames.end(),
+                                                      [](const Frame& f) { return f.time.has_value(); });
+  if (nodes_.lammps) columns.emplace_back("timestep");
+  if (has_time) columns.emplace_back("time");
+  columns.insert(columns.end(), p_.coords.begin(), p_.coords.end());
+  columns.insert(columns.end(), p_.fields.begin(), p_.fields.end());
+  if (p_.derivatives)
+    for (const auto& f : p_.fields)
+      for (const auto& c : p_.coords) columns.push_back(fmt::format("d{}_d{}", f, c));
+  for (const char* c : {"neighbours", "condition", "status"}) columns.emplace_back(c);
+  const double start = wall_seconds();
+  CsvTable table(columns);
+  const std::size_t nf = p_.fields.size();
+  std::size_t ok = 0, rows = 0;
+  for (const Group& g : groups_)
+    for (std::size_t k = 0; k < g.frames.size(); ++k) {
+      const Frame& frame = nodes_.frames[g.frames[k]];
+      for (std::size_t q = 0; q < points_.size(); ++q) {
+        const auto qi = static_cast<Eigen::Index>(q);
+        const bool good = g.fit.status[q] == FitStatus::ok;
+        ok += good ? 1 : 0;
+        ++rows;
+        table.row();
+        if (nodes_.lammps) table << frame.timestep;
+        if (has_time) table << *frame.time;
+        for (int d = 0; d < Dim; ++d) table << points_[q][d];
+        for (std::size_t c = 0; c < nf; ++c)
+          table << (good ? std::optional<double>(g.fit.values(qi, static_cast<Eigen::Index>(k * nf + c))) : std::nullopt);
+        if (p_.derivatives)
+          for (std::size_t c = 0; c < nf; ++c)
+            for (int d = 0; d < Dim; ++d)
+              table << (good ? std::optional<double>(g.fit.gradients(qi, static_cast<Eigen::Index>((k * nf + c) * Dim) + d))
+                             : std::nullopt);
+        const double cond = g.fit.condition[q];
+        table << g.fit.neighbours[q] << (std::isfinite(cond) && cond > 0.0 ? std::optional<double>(cond) : std::nullopt)
+              << to_string(g.fit.status[q]);
+      }
+    }
+  const std::string support =
+      p_.method == "mls" ? fmt::format("MLS degree {} {}, radius {:.6g} = {:.4g} x median node spacing {:.6g}",
+                                       p_.degree, p_.weight, radius_, radius_ / spacing_, spacing_)
+                         : fmt::format("LS degree {} {}", p_.degree, p_.ls_solver);
+  provenance.notes.push_back(fmt::format("{} nodes, {} timesteps, {} queries; {}; {} of {} rows ok", nodes_.count(),
+                                         nodes_.frames.size(), points_.size(), support, ok, rows));
+  const std::string text = table.str(provenance);
+  if (p_.out == "-")
+    std::cout << text << std::flush;
+  else
+    write_file_atomically(p_.out, text);
+  auto& log = p_.out == "-" ? std::cerr : std::cout;
+  log << fmt::format("pdmls-fit: {} nodes x {} fields x {} timesteps ({} node set{}) from {}; {} queries; {}: {} of {} "
+                     "rows ok; fit {:.3f} s, write {:.3f} s -> {}\n",
+                     nodes_.count(), nf, nodes_.frames.size(), groups_.size(), groups_.size() == 1 ? "" : "s",
+                     nodes_.source, points_.size(), support, ok, rows, fit_s_, wall_seconds() - start,
+                     p_.out == "-" ? "stdout" : p_.out);
+}
+
+// Checks the combination of options, reads everything, then dispatches on the dimension.
+void run(const CLI::App& app, Params p) {
+  const bool lammps_only = app.count("--positions") > 0;
+  if (p.coords.empty()) {
+    require(p.format != "csv" && (p.format == "lammps" || looks_like_lammps_dump(p.input)),
+            "--coords is required for CSV input (the names of 1 to 3 coordinate columns, e.g. --coords x,y)");
+    p.coords = {"x", "y", "z"};
+  }
+  require(p.coords.size() >= 1 && p.coords.size() <= 3, "--coords names {} columns ({}): 1, 2 or 3 are needed",
+          p.coords.size(), fmt::join(p.coords, ","));
+  require(!p.fields.empty(), "--fields: at least one field column is needed");
+  std::vector<std::string> all = p.coords;
+  all.insert(all.end(), p.fields.begin(), p.fields.end());
+  for (std::size_t i = 0; i < all.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      require(all[i] != all[j], "column '{}' is named twice in --coords/--fields", all[i]);
+  require(p.queries.empty() != p.grid.empty(), "give exactly one of --queries FILE and --grid x0:x1:n,...");
+  for (const char* mls_only : {"--radius", "--radius-factor", "--weight", "--alpha"})
+    require(p.method == "mls" || app.count(mls_only) == 0, "{} applies to --method mls only", mls_only);
+  require(p.method == "ls" || app.count("--ls-solver") == 0, "--ls-solver applies to --method ls only");
+  if (p.threads > 0) omp_set_num_threads(p.threads);
+
+  Nodes nodes = read_nodes(p);
+  require(nodes.lammps || !lammps_only, "--positions applies to LAMMPS dumps only ({} was read as CSV)", p.input);
+  Queries queries = read_queries(p);
+  const auto go = [&]<int Dim>() {
+    FitTool<Dim> tool(p, std::move(nodes), std::move(queries));
+    tool.run();
+    tool.output_results(provenance(app, "pdmls-fit"));
+  };
+  switch (p.coords.size()) {
+    case 1: go.template operator()<1>(); break;
+    case 2: go.template operator()<2>(); break;
+    default: go.template operator()<3>(); break;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Params p;
+  auto app = make_app("pdmls-fit: reconstruct nodal output (CSV or LAMMPS dump) at any point by MLS or global LS",
+                      "pdmls-fit");
+  app->footer(kColumnsHelp);
+  app->add_option("input", p.input, "Nodes: a CSV file (header of column names) or a LAMMPS `dump custom` text file")
+      ->required();
+  app->add_option("--format", p.format, "Input format; auto: a dump if the first line starts with 'ITEM:'")
+      ->check(CLI::IsMember({"auto", "csv", "lammps"}));
+  app->add_option("--coords", p.coords, "Coordinate columns, 1 to 3 (the dimension); LAMMPS default x,y,z")
+      ->delimiter(',');
+  app->add_option("--fields", p.fields, "Field columns to fit, e.g. ux,uy or c_u[1],c_u[2]")->delimiter(',')->required();
+  app->add_option("--positions", p.positions,
+                  "LAMMPS: 'reference' fits every timestep at the first timestep's positions (the undeformed nodes "
+                  "when the dump starts before the load; or name stored reference columns in --coords); 'current' "
+                  "fits each timestep at its own positions")
+      ->check(CLI::IsMember({"reference", "current"}));
+  app->add_option("--queries", p.queries, "Query points: a CSV file with the --coords columns");
+  app->add_option("--grid", p.grid, "Query points: a regular grid x0:x1:nx[,y0:y1:ny[,z0:z1:nz]] (n points per axis)");
+  app->add_option("--method", p.method, "mls (moving least squares) or ls (one global polynomial)")
+      ->check(CLI::IsMember({"mls", "ls"}));
+  app->add_option("--degree", p.degree, "Polynomial basis degree (complete basis of total degree <= k)")
+      ->check(CLI::Range(0, 32));
+  app->add_option("--weight", p.weight, "MLS weight function of r / R")
+      ->check(CLI::IsMember({"exponential", "exponential-shifted", "cubic-spline", "quartic-spline"}));
+  app->add_option("--alpha", p.alpha, "Shape parameter of the exponential weights")->check(CLI::PositiveNumber);
+  auto* radius = app->add_option("--radius", p.radius, "MLS support radius R [coordinate units]")
+                     ->check(CLI::PositiveNumber);
+  app->add_option("--radius-factor", p.radius_factor,
+                  "MLS support radius R / h, h = median distance from a node to its nearest node (the paper: "
+                  "R = delta = 3.015 h on a lattice; use ~5 or more on scattered nodes)")
+      ->check(CLI::PositiveNumber)
+      ->excludes(radius);
+  app->add_option("--ls-solver", p.ls_solver, "LS: mapped-qr (Legendre on [-1,1], pivoted QR) or normal-equations")
+      ->check(CLI::IsMember({"mapped-qr", "normal-equations"}));
+  app->add_option("--max-condition", p.max_condition,
+                  "A query whose moment matrix (MLS) or fit matrix (LS) has a larger condition number is "
+                  "ill_conditioned")
+      ->check(CLI::PositiveNumber);
+  add_switch(*app, "--derivatives", p.derivatives, "Also write the first derivatives of every field");
+  app->add_option("--on-failure", p.on_failure,
+                  "error: a query that cannot be fitted stops the run (exit 3, no output); flag: write every query "
+                  "with its status, empty cells where the fit failed")
+      ->check(CLI::IsMember({"error", "flag"}));
+  app->add_option("--threads", p.threads, "OpenMP threads (0: OMP_NUM_THREADS or every core); results do not depend on it")
+      ->check(CLI::Range(0, 1024));
+  app->add_option("-o,--output", p.out, "Output CSV file, or - for stdout")->required();
+  return run_main(*app, argc, argv, [&] { run(*app, p); });
+}
