@@ -178,6 +178,8 @@ Queries read_queries(const Params& p) {
   }
   std::vector<std::array<double, 2>> range;
   std::size_t start = 0, total = 1;
+  const auto axes = static_cast<std::size_t>(std::count(p.grid.begin(), p.grid.end(), ',') + 1);
+  require(axes == dim, "--grid '{}': {} axes for {} coordinates ({})", p.grid, axes, dim, fmt::join(p.coords, ","));
   for (std::size_t d = 0; d < dim; ++d) {
     const std::size_t stop = std::min(p.grid.find(',', start), p.grid.size());
     const std::string axis = p.grid.substr(start, stop - start);
@@ -195,8 +197,6 @@ Queries read_queries(const Params& p) {
     range.push_back({lo, hi});
     total *= static_cast<std::size_t>(count);
   }
-  require(start > p.grid.size(), "--grid '{}': {} axes for {} coordinates ({})", p.grid,
-          std::count(p.grid.begin(), p.grid.end(), ',') + 1, dim, fmt::join(p.coords, ","));
   require(total <= 100'000'000, "--grid '{}': {} points, at most 1e8 are allowed", p.grid, total);
   q.coords.resize(total * dim);
   for (std::size_t i = 0; i < total; ++i)

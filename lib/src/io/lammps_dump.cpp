@@ -48,18 +48,22 @@ class Lines {
   bool next(std::string_view& line) {
     if (pos_ >= text_.size()) return false;
     std::size_t stop = text_.find('\n', pos_);
-    if (stop == std::string_view::npos) stop = text_.size();
+    terminated_ = stop != std::string_view::npos;
+    if (!terminated_) stop = text_.size();
     line = text_.substr(pos_, stop - pos_);
     pos_ = stop + 1;
     ++number_;
     return true;
   }
   [[nodiscard]] long number() const noexcept { return number_; }
+  /// False if the last line returned ended at the end of the file without a line end.
+  [[nodiscard]] bool terminated() const noexcept { return terminated_; }
 
  private:
   std::string_view text_;
   std::size_t pos_ = 0;
   long number_ = 0;
+  bool terminated_ = true;
 };
 
 // Reads one dump file; every helper throws with the source and line.
@@ -199,6 +203,11 @@ class Parser {
       if (starts_with(trimmed(line), "ITEM:"))
         fail_input("{}:{}: truncated timestep {} (line {}): '{}' where atom {} of its {} was expected", source_,
                    lines_.number(), f.timestep, f.line, trimmed(line), a + 1, count);
+      // LAMMPS ends every line: a last line without its end is where a killed run stopped
+      // writing, possibly in the middle of a number.
+      if (!lines_.terminated())
+        fail_input("{}:{}: truncated dump: timestep {} (line {}) ends in an incomplete line (atom {} of {}, no line "
+                   "end)", source_, lines_.number(), f.timestep, f.line, a + 1, count);
       tokens(line, tok_);
       if (tok_.size() != ncols)
         fail_input("{}:{}: {} values, but 'ITEM: ATOMS' names {} columns", source_, lines_.number(), tok_.size(),

@@ -71,6 +71,9 @@ TEST(LammpsDump, TruncatedDumpsNameTheFileAndLine) {
              "t.dump:15: truncated dump: the file ends inside timestep 10 (line 13) where the number of atoms");
   EXPECT_HAS(input_error([&] { (void)LammpsDump::parse(good + "ITEM: TIMESTEP\n", "t.dump", kWanted); }),
              "t.dump:13: truncated dump: the file ends where the timestep number was expected");
+  // A run killed while writing: the last atom line stops mid-number.
+  EXPECT_HAS(input_error([&] { (void)LammpsDump::parse(good.substr(0, good.size() - 3), "t.dump", kWanted); }),
+             "t.dump:12: truncated dump: timestep 0 (line 1) ends in an incomplete line (atom 3 of 3, no line end)");
   // A writer killed and restarted: a new timestep begins before the atoms are complete.
   EXPECT_HAS(input_error([&] { (void)LammpsDump::parse(frame(0, "1 1 0 0 0 0\n") + good, "t.dump", kWanted); }),
              "t.dump:11: truncated timestep 0 (line 1): 'ITEM: TIMESTEP' where atom 2 of its 3 was expected");

@@ -36,7 +36,8 @@ struct LammpsFrame {
 /// e.g. `element`). Every timestep must have the same `ITEM: ATOMS` columns and the same set of
 /// atom ids (no duplicates); atoms are sorted by id, so row a is the same atom in every frame.
 /// Every failure is an Error(input) naming `source:line` (and the column for a bad number):
-/// a missing file, a truncated dump (the file ends inside a timestep), a line with the wrong
+/// a missing file, a truncated dump (the file ends inside a timestep, or in an atom line
+/// without its line end, as a killed run leaves it), a line with the wrong
 /// number of values, a missing or duplicated column, a non-numeric or non-finite value, or an
 /// inconsistent atom set.
 class LammpsDump {
