@@ -10,7 +10,7 @@
 //
 // Sample runs:
 //   build/bin/pdmls-fit nodes.csv --coords x,y --fields ux,uy --grid 0:1:101,0:0.5:51 -o fit.csv
-//   build/bin/pdmls-fit bar.dump --fields c_u[1],c_u[2],c_u[3] --queries probes.csv --derivatives -o -
+//   build/bin/pdmls-fit bar.dump --fields ux=c_u[1],uy=c_u[2],uz=c_u[3] --queries probes.csv --derivatives -o -
 //   build/bin/pdmls-fit rod.csv --coords x --fields u --method ls --degree 6 --grid 0:1:1001 -o ls.csv
 //
 // Output: one CSV (-o FILE, or - for stdout), written whole once every query is done, or not
@@ -40,7 +40,7 @@ constexpr const char* kColumnsHelp = R"(
 Output columns, one row per query point (and per timestep for a LAMMPS dump, timestep-major):
   timestep, time          LAMMPS input only: the dump's timestep (time if the dump has ITEM: TIME)
   <coords>                the query point, under the --coords names
-  <fields>                each fitted field, under its own name
+  <fields>                each fitted field, under its name (NAME of NAME=COLUMN)
   d<field>_d<coord>       with --derivatives: first derivative of each field along each coordinate
                           (MLS: diffuse derivative, the gradient of the local fit; exact for
                           polynomials up to --degree, like the values)
@@ -56,7 +56,9 @@ Exit codes: 0 ok, 2 bad input (files, columns, values, options, coincident nodes
 struct Params {
   std::string input;
   std::string format = "auto";
-  std::vector<std::string> coords, fields;
+  std::vector<std::string> coords;
+  std::vector<std::string> fields;  // as given: "column" or "name=column"
+  std::vector<std::string> field_names, field_columns;  // output names and input columns (from fields)
   std::string positions = "reference";
   std::string queries, grid;
   std::string method = "mls";
@@ -127,14 +129,14 @@ Nodes read_nodes(const Params& p) {
   Nodes n;
   n.source = p.input;
   n.lammps = p.format == "lammps" || (p.format == "auto" && looks_like_lammps_dump(p.input));
-  const std::size_t nc = p.coords.size(), nf = p.fields.size();
+  const std::size_t nc = p.coords.size(), nf = p.field_columns.size();
   if (!n.lammps) {
     const CsvFile csv = CsvFile::read(p.input);
     Frame f;
     f.coords.resize(csv.rows() * nc);
     f.fields.resize(csv.rows() * nf);
     for (std::size_t c = 0; c < nc + nf; ++c) {
-      const auto v = csv.numbers(c < nc ? p.coords[c] : p.fields[c - nc]);
+      const auto v = csv.numbers(c < nc ? p.coords[c] : p.field_columns[c - nc]);
       auto& dst = c < nc ? f.coords : f.fields;
       const std::size_t stride = c < nc ? nc : nf, k = c < nc ? c : c - nc;
       for (std::size_t i = 0; i < v.size(); ++i) dst[i * stride + k] = v[i];
@@ -145,7 +147,7 @@ Nodes read_nodes(const Params& p) {
     return n;
   }
   std::vector<std::string> wanted = p.coords;
-  wanted.insert(wanted.end(), p.fields.begin(), p.fields.end());
+  wanted.insert(wanted.end(), p.field_columns.begin(), p.field_columns.end());
   const LammpsDump dump = LammpsDump::read(p.input, wanted);
   n.ids = dump.ids();
   for (const auto& d : dump.frames()) {
@@ -269,7 +271,7 @@ void FitTool<Dim>::fit_group(Group& g) {
     spacing_ = nn.median();
     radius_ = p_.radius > 0.0 ? p_.radius : p_.radius_factor * spacing_;
   }
-  const std::size_t nf = p_.fields.size(), n = nodes.size();
+  const std::size_t nf = p_.field_names.size(), n = nodes.size();
   SeriesMatrix values(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(g.frames.size() * nf));
   for (std::size_t k = 0; k < g.frames.size(); ++k)
     for (std::size_t i = 0; i < n; ++i)
@@ -323,14 +325,14 @@ void FitTool<Dim>::output_results(Provenance provenance) const {
   if (nodes_.lammps) columns.emplace_back("timestep");
   if (has_time) columns.emplace_back("time");
   columns.insert(columns.end(), p_.coords.begin(), p_.coords.end());
-  columns.insert(columns.end(), p_.fields.begin(), p_.fields.end());
+  columns.insert(columns.end(), p_.field_names.begin(), p_.field_names.end());
   if (p_.derivatives)
-    for (const auto& f : p_.fields)
+    for (const auto& f : p_.field_names)
       for (const auto& c : p_.coords) columns.push_back(fmt::format("d{}_d{}", f, c));
   for (const char* c : {"neighbours", "condition", "status"}) columns.emplace_back(c);
   const double start = wall_seconds();
   CsvTable table(columns);
-  const std::size_t nf = p_.fields.size();
+  const std::size_t nf = p_.field_names.size();
   std::size_t ok = 0, rows = 0;
   for (const Group& g : groups_)
     for (std::size_t k = 0; k < g.frames.size(); ++k) {
@@ -360,8 +362,9 @@ void FitTool<Dim>::output_results(Provenance provenance) const {
       p_.method == "mls" ? fmt::format("MLS degree {} {}, radius {:.6g} = {:.4g} x median node spacing {:.6g}",
                                        p_.degree, p_.weight, radius_, radius_ / spacing_, spacing_)
                          : fmt::format("LS degree {} {}", p_.degree, p_.ls_solver);
-  provenance.notes.push_back(fmt::format("{} nodes, {} timesteps, {} queries; {}; {} of {} rows ok", nodes_.count(),
-                                         nodes_.frames.size(), points_.size(), support, ok, rows));
+  provenance.notes.push_back(fmt::format("{} nodes (coordinates {}), {} timesteps, {} queries; {}; {} of {} rows ok",
+                                         nodes_.count(), fmt::join(p_.coords, ","), nodes_.frames.size(),
+                                         points_.size(), support, ok, rows));
   const std::string text = table.str(provenance);
   if (p_.out == "-")
     std::cout << text << std::flush;
@@ -386,11 +389,20 @@ void run(const CLI::App& app, Params p) {
   require(p.coords.size() >= 1 && p.coords.size() <= 3, "--coords names {} columns ({}): 1, 2 or 3 are needed",
           p.coords.size(), fmt::join(p.coords, ","));
   require(!p.fields.empty(), "--fields: at least one field column is needed");
-  std::vector<std::string> all = p.coords;
-  all.insert(all.end(), p.fields.begin(), p.fields.end());
-  for (std::size_t i = 0; i < all.size(); ++i)
-    for (std::size_t j = 0; j < i; ++j)
-      require(all[i] != all[j], "column '{}' is named twice in --coords/--fields", all[i]);
+  for (const auto& spec : p.fields) {
+    const auto eq = spec.find('=');
+    p.field_names.push_back(spec.substr(0, eq));
+    p.field_columns.push_back(eq == std::string::npos ? spec : spec.substr(eq + 1));
+    require(!p.field_names.back().empty() && !p.field_columns.back().empty(),
+            "--fields: '{}' must be COLUMN or NAME=COLUMN", spec);
+  }
+  for (const auto* names : {&p.field_columns, &p.field_names}) {  // input columns, then output names
+    std::vector<std::string> all = p.coords;
+    all.insert(all.end(), names->begin(), names->end());
+    for (std::size_t i = 0; i < all.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        require(all[i] != all[j], "column '{}' is named twice in --coords/--fields", all[i]);
+  }
   require(p.queries.empty() != p.grid.empty(), "give exactly one of --queries FILE and --grid x0:x1:n,...");
   for (const char* mls_only : {"--radius", "--radius-factor", "--weight", "--alpha"})
     require(p.method == "mls" || app.count(mls_only) == 0, "{} applies to --method mls only", mls_only);
@@ -425,7 +437,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"auto", "csv", "lammps"}));
   app->add_option("--coords", p.coords, "Coordinate columns, 1 to 3 (the dimension); LAMMPS default x,y,z")
       ->delimiter(',');
-  app->add_option("--fields", p.fields, "Field columns to fit, e.g. ux,uy or c_u[1],c_u[2]")->delimiter(',')->required();
+  app->add_option("--fields", p.fields,
+                  "Field columns to fit, e.g. ux,uy; NAME=COLUMN writes COLUMN under NAME (ux=c_u[1],uy=c_u[2])")
+      ->delimiter(',')
+      ->required();
   app->add_option("--positions", p.positions,
                   "LAMMPS: 'reference' fits every timestep at the first timestep's positions (the undeformed nodes "
                   "when the dump starts before the load; or name stored reference columns in --coords); 'current' "
