@@ -26,6 +26,7 @@
 
 #include "pdmls/core/timer.hpp"
 #include "pdmls/fit/reconstruction.hpp"
+#include "pdmls/geometry/lattice.hpp"
 #include "pdmls/geometry/nearest_neighbours.hpp"
 #include "pdmls/io/cli.hpp"
 #include "pdmls/io/csv_reader.hpp"
@@ -60,6 +61,7 @@ struct Params {
   std::vector<std::string> fields;  // as given: "column" or "name=column"
   std::vector<std::string> field_names, field_columns;  // output names and input columns (from fields)
   std::string positions = "reference";
+  bool positions_given = false;  // --positions on the command line (it needs a dump)
   std::string queries, grid;
   std::string method = "mls";
   int degree = 2;
@@ -75,44 +77,9 @@ struct Params {
   std::string out;
 };
 
-// One timestep of nodal data (a CSV file is one frame without a timestep).
-struct Frame {
-  long timestep = 0;
-  std::optional<double> time;
-  std::vector<double> coords;  // nodes x Dim, row-major
-  std::vector<double> fields;  // nodes x fields, row-major
-  std::vector<long> lines;     // source line of each node
-};
-
-struct Nodes {
-  std::string source;
-  bool lammps = false;
-  std::vector<long> ids;  // LAMMPS atom ids (empty for CSV)
-  std::vector<Frame> frames;
-  [[nodiscard]] std::size_t count() const { return frames.front().lines.size(); }
-  [[nodiscard]] std::string label(const Frame& f, std::size_t i) const {
-    return lammps ? fmt::format("atom id {} ({}:{})", ids[i], source, f.lines[i])
-                  : fmt::format("row {}:{}", source, f.lines[i]);
-  }
-};
-
-struct Queries {
-  std::vector<double> coords;  // queries x Dim
-  std::string source;          // the CSV file, or empty for a grid
-  std::vector<long> lines;     // CSV lines
-  std::vector<int> counts;     // grid points per axis
-  [[nodiscard]] std::string label(std::size_t q) const {
-    if (!source.empty()) return fmt::format("query {}:{}", source, lines[q]);
-    std::string s = fmt::format("grid point {} (", q);
-    for (std::size_t d = 0, rest = q; d < counts.size(); rest /= static_cast<std::size_t>(counts[d]), ++d)
-      s += fmt::format("{}{}", d ? ", " : "", rest % static_cast<std::size_t>(counts[d]));
-    return s + ")";
-  }
-};
-
-std::string format_point(const double* x, std::size_t dim) {
+std::string format_point(const double* x, int dim) {
   std::string s = "(";
-  for (std::size_t d = 0; d < dim; ++d) s += fmt::format("{}{}", d ? ", " : "", x[d]);
+  for (int d = 0; d < dim; ++d) s += fmt::format("{}{}", d ? ", " : "", x[d]);
   return s + ")";
 }
 
@@ -124,129 +91,138 @@ bool looks_like_lammps_dump(const std::string& path) {
   return false;
 }
 
-// 1. Nodes and fields, by column name, from a CSV file or every timestep of a LAMMPS dump.
-Nodes read_nodes(const Params& p) {
-  Nodes n;
-  n.source = p.input;
-  n.lammps = p.format == "lammps" || (p.format == "auto" && looks_like_lammps_dump(p.input));
-  const std::size_t nc = p.coords.size(), nf = p.field_columns.size();
-  if (!n.lammps) {
-    const CsvFile csv = CsvFile::read(p.input);
-    Frame f;
-    f.coords.resize(csv.rows() * nc);
-    f.fields.resize(csv.rows() * nf);
-    for (std::size_t c = 0; c < nc + nf; ++c) {
-      const auto v = csv.numbers(c < nc ? p.coords[c] : p.field_columns[c - nc]);
-      auto& dst = c < nc ? f.coords : f.fields;
-      const std::size_t stride = c < nc ? nc : nf, k = c < nc ? c : c - nc;
-      for (std::size_t i = 0; i < v.size(); ++i) dst[i * stride + k] = v[i];
-    }
-    for (std::size_t i = 0; i < csv.rows(); ++i) f.lines.push_back(csv.line(i));
-    require(!f.lines.empty(), "{}: no data rows", p.input);
-    n.frames.push_back(std::move(f));
-    return n;
-  }
-  std::vector<std::string> wanted = p.coords;
-  wanted.insert(wanted.end(), p.field_columns.begin(), p.field_columns.end());
-  const LammpsDump dump = LammpsDump::read(p.input, wanted);
-  n.ids = dump.ids();
-  for (const auto& d : dump.frames()) {
-    Frame f{d.timestep, d.time, {}, {}, d.atom_lines};
-    for (std::size_t a = 0; a < dump.atoms(); ++a) {
-      const double* row = d.values.data() + a * (nc + nf);
-      f.coords.insert(f.coords.end(), row, row + nc);
-      f.fields.insert(f.fields.end(), row + nc, row + nc + nf);
-    }
-    n.frames.push_back(std::move(f));
-  }
-  return n;
-}
-
-// 2. Query points: a CSV file (the --coords columns) or a grid "x0:x1:n,y0:y1:n,...".
-Queries read_queries(const Params& p) {
-  Queries q;
-  const std::size_t dim = p.coords.size();
-  if (!p.queries.empty()) {
-    const CsvFile csv = CsvFile::read(p.queries);
-    q.source = p.queries;
-    q.coords.resize(csv.rows() * dim);
-    for (std::size_t d = 0; d < dim; ++d) {
-      const auto v = csv.numbers(p.coords[d]);
-      for (std::size_t i = 0; i < v.size(); ++i) q.coords[i * dim + d] = v[i];
-    }
-    for (std::size_t i = 0; i < csv.rows(); ++i) q.lines.push_back(csv.line(i));
-    require(!q.lines.empty(), "{}: no query rows", p.queries);
-    return q;
-  }
-  std::vector<std::array<double, 2>> range;
+// Per-axis x0:x1:n of --grid; Error(input) naming the option, the axis and the rule.
+template <int Dim>
+Points<Dim> parse_grid(const Params& p, std::array<int, Dim>& counts) {
+  const auto axes = std::count(p.grid.begin(), p.grid.end(), ',') + 1;
+  require(axes == Dim, "--grid '{}': {} axes for {} coordinates ({})", p.grid, axes, Dim, fmt::join(p.coords, ","));
+  Vec<Dim> first, last;
   std::size_t start = 0, total = 1;
-  const auto axes = static_cast<std::size_t>(std::count(p.grid.begin(), p.grid.end(), ',') + 1);
-  require(axes == dim, "--grid '{}': {} axes for {} coordinates ({})", p.grid, axes, dim, fmt::join(p.coords, ","));
-  for (std::size_t d = 0; d < dim; ++d) {
+  for (int d = 0; d < Dim; ++d) {
     const std::size_t stop = std::min(p.grid.find(',', start), p.grid.size());
     const std::string axis = p.grid.substr(start, stop - start);
     start = stop + 1;
     const auto c1 = axis.find(':'), c2 = axis.find(':', c1 == std::string::npos ? c1 : c1 + 1);
-    double lo = 0.0, hi = 0.0, count = 0.0;
+    double n = 0.0;
     const bool ok = c2 != std::string::npos && axis.find(':', c2 + 1) == std::string::npos &&
-                    !parse_finite_number(axis.substr(0, c1), lo) &&
-                    !parse_finite_number(axis.substr(c1 + 1, c2 - c1 - 1), hi) &&
-                    !parse_finite_number(axis.substr(c2 + 1), count) && count >= 1 && count <= 1e8 &&
-                    count == static_cast<int>(count) && (count > 1 || lo == hi);
+                    !parse_finite_number(axis.substr(0, c1), first[d]) &&
+                    !parse_finite_number(axis.substr(c1 + 1, c2 - c1 - 1), last[d]) &&
+                    !parse_finite_number(axis.substr(c2 + 1), n) && n >= 1 && n <= 1e8 &&
+                    n == static_cast<int>(n) && (n > 1 || first[d] == last[d]);
     require(ok, "--grid '{}': axis {} ('{}') must be x0:x1:n with finite x0, x1 and an integer 1 <= n <= 1e8 "
             "(n = 1 needs x0 = x1)", p.grid, d + 1, axis);
-    q.counts.push_back(static_cast<int>(count));
-    range.push_back({lo, hi});
-    total *= static_cast<std::size_t>(count);
+    counts[static_cast<std::size_t>(d)] = static_cast<int>(n);
+    total *= static_cast<std::size_t>(n);
   }
   require(total <= 100'000'000, "--grid '{}': {} points, at most 1e8 are allowed", p.grid, total);
-  q.coords.resize(total * dim);
-  for (std::size_t i = 0; i < total; ++i)
-    for (std::size_t d = 0, rest = i; d < dim; rest /= static_cast<std::size_t>(q.counts[d]), ++d) {
-      const auto k = static_cast<double>(rest % static_cast<std::size_t>(q.counts[d]));
-      const double n1 = q.counts[d] - 1;
-      q.coords[i * dim + d] = q.counts[d] == 1 ? range[d][0] : range[d][0] + k * (range[d][1] - range[d][0]) / n1;
-    }
-  return q;
-}
-
-template <int Dim>
-Points<Dim> points_of(const std::vector<double>& flat) {
-  Points<Dim> pts(flat.size() / Dim);
-  for (std::size_t i = 0; i < pts.size(); ++i) pts[i] = Eigen::Map<const Vec<Dim>>(flat.data() + i * Dim);
-  return pts;
+  return grid_points<Dim>(first, last, counts);
 }
 
 template <int Dim>
 class FitTool {
  public:
-  FitTool(const Params& p, Nodes nodes, Queries queries)
-      : p_(p), nodes_(std::move(nodes)), queries_(std::move(queries)), points_(points_of<Dim>(queries_.coords)) {}
+  explicit FitTool(const Params& p) : p_(p) {}
+  void setup();
   void run();
   void output_results(Provenance provenance) const;
 
  private:
-  struct Group {            // frames fitted on the same node positions
+  struct Frame {                // one timestep (a CSV file: one frame without a timestep)
+    long timestep = 0;
+    std::optional<double> time;
+    Points<Dim> nodes;
+    std::vector<double> fields;  // nodes x fields, row-major
+    std::vector<long> lines;     // source line of each node
+  };
+  struct Group {                // frames fitted at the same node positions
     std::vector<std::size_t> frames;
     Reconstruction fit;
   };
+  void add_frame(long timestep, std::optional<double> time, const std::vector<double>& rows, std::vector<long> lines);
   void fit_group(Group& g);
+  [[nodiscard]] std::string node_label(const Frame& f, std::size_t i) const;
+  [[nodiscard]] std::string query_label(std::size_t q) const;
   [[noreturn]] void fail_query(const Group& g, std::size_t q) const;
 
   Params p_;
-  Nodes nodes_;
-  Queries queries_;
-  Points<Dim> points_;
+  bool lammps_ = false;
+  std::vector<long> ids_;  // LAMMPS atom ids, ascending
+  std::vector<Frame> frames_;
+  Points<Dim> queries_;
+  std::vector<long> query_lines_;  // --queries: the line of each query
+  std::array<int, Dim> grid_counts_{};
   std::vector<Group> groups_;
   double spacing_ = 0.0, radius_ = 0.0, fit_s_ = 0.0;
 };
 
+// 1. Nodes and fields by column name from a CSV file or every timestep of a LAMMPS dump, and
+//    the query points from a CSV file (the --coords columns) or a grid.
+template <int Dim>
+void FitTool<Dim>::setup() {
+  lammps_ = p_.format == "lammps" || (p_.format == "auto" && looks_like_lammps_dump(p_.input));
+  require(lammps_ || !p_.positions_given, "--positions applies to LAMMPS dumps only ({} was read as CSV)",
+          p_.input);
+  std::vector<std::string> columns = p_.coords;
+  columns.insert(columns.end(), p_.field_columns.begin(), p_.field_columns.end());
+  if (lammps_) {
+    const LammpsDump dump = LammpsDump::read(p_.input, columns);
+    ids_ = dump.ids();
+    for (const auto& f : dump.frames()) add_frame(f.timestep, f.time, f.values, f.atom_lines);
+  } else {
+    const CsvFile csv = CsvFile::read(p_.input);
+    std::vector<long> lines;
+    for (std::size_t i = 0; i < csv.rows(); ++i) lines.push_back(csv.line(i));
+    add_frame(0, std::nullopt, csv.numbers(columns), std::move(lines));
+  }
+  require(frames_.front().nodes.size() >= 2, "{}: {} nodes: a fit needs at least two", p_.input,
+          frames_.front().nodes.size());
+  if (p_.queries.empty()) {
+    queries_ = parse_grid<Dim>(p_, grid_counts_);
+    return;
+  }
+  const CsvFile csv = CsvFile::read(p_.queries);
+  require(csv.rows() > 0, "{}: no query rows", p_.queries);
+  const auto x = csv.numbers(p_.coords);
+  for (std::size_t i = 0; i < csv.rows(); ++i) {
+    queries_.push_back(Eigen::Map<const Vec<Dim>>(x.data() + i * Dim));
+    query_lines_.push_back(csv.line(i));
+  }
+}
+
+// `rows`: one row per node, the coordinates then the fields.
+template <int Dim>
+void FitTool<Dim>::add_frame(long timestep, std::optional<double> time, const std::vector<double>& rows,
+                             std::vector<long> lines) {
+  const std::size_t nf = p_.field_columns.size(), width = Dim + nf;
+  Frame f{timestep, time, Points<Dim>(lines.size()), std::vector<double>(lines.size() * nf), std::move(lines)};
+  for (std::size_t i = 0; i < f.nodes.size(); ++i) {
+    f.nodes[i] = Eigen::Map<const Vec<Dim>>(rows.data() + i * width);
+    std::copy_n(rows.begin() + static_cast<std::ptrdiff_t>(i * width + Dim), nf,
+                f.fields.begin() + static_cast<std::ptrdiff_t>(i * nf));
+  }
+  frames_.push_back(std::move(f));
+}
+
+template <int Dim>
+std::string FitTool<Dim>::node_label(const Frame& f, std::size_t i) const {
+  return lammps_ ? fmt::format("atom id {} ({}:{})", ids_[i], p_.input, f.lines[i])
+                 : fmt::format("row {}:{}", p_.input, f.lines[i]);
+}
+
+template <int Dim>
+std::string FitTool<Dim>::query_label(std::size_t q) const {
+  if (!query_lines_.empty()) return fmt::format("query {}:{}", p_.queries, query_lines_[q]);
+  std::string s = fmt::format("grid point {} (", q);
+  for (std::size_t d = 0, rest = q; d < Dim; rest /= static_cast<std::size_t>(grid_counts_[d]), ++d)
+    s += fmt::format("{}{}", d ? ", " : "", rest % static_cast<std::size_t>(grid_counts_[d]));
+  return s + ")";
+}
+
 // 3. Group the timesteps by node positions (all of them for --positions reference), fit each group.
 template <int Dim>
 void FitTool<Dim>::run() {
-  const auto& frames = nodes_.frames;
-  for (std::size_t f = 0; f < frames.size(); ++f) {
-    const bool same = f > 0 && (p_.positions == "reference" || frames[f].coords == frames[f - 1].coords);
+  for (std::size_t f = 0; f < frames_.size(); ++f) {
+    const bool same = f > 0 && (p_.positions == "reference" || frames_[f].nodes == frames_[f - 1].nodes);
     if (!same) groups_.emplace_back();
     groups_.back().frames.push_back(f);
   }
@@ -257,27 +233,26 @@ void FitTool<Dim>::run() {
 
 template <int Dim>
 void FitTool<Dim>::fit_group(Group& g) {
-  const Frame& first = nodes_.frames[g.frames.front()];
-  Points<Dim> nodes = points_of<Dim>(first.coords);
-  const std::string when = nodes_.lammps ? fmt::format(" (positions of timestep {})", first.timestep) : "";
-  require(nodes.size() >= 2, "{}: {} node{}: a fit needs at least two", nodes_.source, nodes.size(), when);
-  const auto nn = nearest_neighbours(KdTree<Dim>(nodes));
+  const Frame& first = frames_[g.frames.front()];
+  const auto nn = nearest_neighbours(KdTree<Dim>(first.nodes));
   if (nn.coincident_first >= 0) {
     const auto a = static_cast<std::size_t>(nn.coincident_first), b = static_cast<std::size_t>(nn.coincident_second);
-    fail_input("{}: two nodes at the same position {}{}: {} and {}; remove one of them", nodes_.source,
-               format_point(nodes[a].data(), Dim), when, nodes_.label(first, a), nodes_.label(first, b));
+    fail_input("{}: two nodes at the same position {}{}: {} and {}; remove one of them", p_.input,
+               format_point(first.nodes[a].data(), Dim),
+               lammps_ ? fmt::format(" in timestep {}", first.timestep) : "", node_label(first, a),
+               node_label(first, b));
   }
   if (groups_.front().frames == g.frames) {  // the radius is fixed by the first positions
     spacing_ = nn.median();
     radius_ = p_.radius > 0.0 ? p_.radius : p_.radius_factor * spacing_;
   }
-  const std::size_t nf = p_.field_names.size(), n = nodes.size();
+  const std::size_t nf = p_.field_names.size(), n = first.nodes.size();
   SeriesMatrix values(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(g.frames.size() * nf));
   for (std::size_t k = 0; k < g.frames.size(); ++k)
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t c = 0; c < nf; ++c)
         values(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k * nf + c)) =
-            nodes_.frames[g.frames[k]].fields[i * nf + c];
+            frames_[g.frames[k]].fields[i * nf + c];
   if (p_.method == "mls") {
     MlsOptions o;
     o.degree = p_.degree;
@@ -285,10 +260,10 @@ void FitTool<Dim>::fit_group(Group& g) {
     o.radius = radius_;
     o.max_condition = p_.max_condition;
     o.gradients = p_.derivatives;
-    g.fit = reconstruct(Mls<Dim>(std::move(nodes), o), points_, values);
+    g.fit = reconstruct(Mls<Dim>(first.nodes, o), queries_, values);
   } else {
-    const LeastSquaresFit<Dim> ls(nodes, p_.degree, parse_ls_solver(p_.ls_solver), p_.max_condition);
-    g.fit = reconstruct(ls, points_, values, p_.derivatives);
+    const LeastSquaresFit<Dim> ls(first.nodes, p_.degree, parse_ls_solver(p_.ls_solver), p_.max_condition);
+    g.fit = reconstruct(ls, queries_, values, p_.derivatives);
   }
   const int bad = g.fit.first_failure();
   if (bad >= 0 && p_.on_failure == "error") fail_query(g, static_cast<std::size_t>(bad));
@@ -296,16 +271,15 @@ void FitTool<Dim>::fit_group(Group& g) {
 
 template <int Dim>
 void FitTool<Dim>::fail_query(const Group& g, std::size_t q) const {
-  const std::string at = fmt::format("{} at {}{}", queries_.label(q), format_point(points_[q].data(), Dim),
-                                     nodes_.lammps ? fmt::format(", timestep {}", nodes_.frames[g.frames[0]].timestep)
-                                                   : "");
+  const std::string at = fmt::format("{} at {}{}", query_label(q), format_point(queries_[q].data(), Dim),
+                                     lammps_ ? fmt::format(", timestep {}", frames_[g.frames[0]].timestep) : "");
   const auto status = g.fit.status[q];
   const int terms = PolynomialBasis<Dim>(p_.degree).size();
   if (p_.method == "ls")
     fail_numerics("{}: the global degree-{} LS fit ({}) on {} nodes is {}: condition number {:.3e} (--max-condition "
-                  "{:.3e}); lower --degree or use --ls-solver mapped-qr",
+                  "{:.3e}); lower --degree{}",
                   at, p_.degree, p_.ls_solver, g.fit.neighbours[q], to_string(status), g.fit.condition[q],
-                  p_.max_condition);
+                  p_.max_condition, p_.ls_solver == "mapped-qr" ? "" : " or use --ls-solver mapped-qr");
   const double cond = g.fit.condition[q];
   fail_numerics("{}: {}: {} nodes with nonzero weight within radius {:.6g} for {} basis terms (degree {} in {}D){}; "
                 "use a larger --radius/--radius-factor or a lower --degree, or --on-failure=flag to write every query "
@@ -320,9 +294,9 @@ void FitTool<Dim>::fail_query(const Group& g, std::size_t q) const {
 template <int Dim>
 void FitTool<Dim>::output_results(Provenance provenance) const {
   std::vector<std::string> columns;
-  const bool has_time = nodes_.lammps && std::all_of(nodes_.frames.begin(), nodes_.frames.end(),
-                                                      [](const Frame& f) { return f.time.has_value(); });
-  if (nodes_.lammps) columns.emplace_back("timestep");
+  const bool has_time =
+      lammps_ && std::all_of(frames_.begin(), frames_.end(), [](const Frame& f) { return f.time.has_value(); });
+  if (lammps_) columns.emplace_back("timestep");
   if (has_time) columns.emplace_back("time");
   columns.insert(columns.end(), p_.coords.begin(), p_.coords.end());
   columns.insert(columns.end(), p_.field_names.begin(), p_.field_names.end());
@@ -336,16 +310,16 @@ void FitTool<Dim>::output_results(Provenance provenance) const {
   std::size_t ok = 0, rows = 0;
   for (const Group& g : groups_)
     for (std::size_t k = 0; k < g.frames.size(); ++k) {
-      const Frame& frame = nodes_.frames[g.frames[k]];
-      for (std::size_t q = 0; q < points_.size(); ++q) {
+      const Frame& frame = frames_[g.frames[k]];
+      for (std::size_t q = 0; q < queries_.size(); ++q) {
         const auto qi = static_cast<Eigen::Index>(q);
         const bool good = g.fit.status[q] == FitStatus::ok;
         ok += good ? 1 : 0;
         ++rows;
         table.row();
-        if (nodes_.lammps) table << frame.timestep;
+        if (lammps_) table << frame.timestep;
         if (has_time) table << *frame.time;
-        for (int d = 0; d < Dim; ++d) table << points_[q][d];
+        for (int d = 0; d < Dim; ++d) table << queries_[q][d];
         for (std::size_t c = 0; c < nf; ++c)
           table << (good ? std::optional<double>(g.fit.values(qi, static_cast<Eigen::Index>(k * nf + c))) : std::nullopt);
         if (p_.derivatives)
@@ -363,8 +337,8 @@ void FitTool<Dim>::output_results(Provenance provenance) const {
                                        p_.degree, p_.weight, radius_, radius_ / spacing_, spacing_)
                          : fmt::format("LS degree {} {}", p_.degree, p_.ls_solver);
   provenance.notes.push_back(fmt::format("{} nodes (coordinates {}), {} timesteps, {} queries; {}; {} of {} rows ok",
-                                         nodes_.count(), fmt::join(p_.coords, ","), nodes_.frames.size(),
-                                         points_.size(), support, ok, rows));
+                                         frames_.front().nodes.size(), fmt::join(p_.coords, ","), frames_.size(),
+                                         queries_.size(), support, ok, rows));
   const std::string text = table.str(provenance);
   if (p_.out == "-")
     std::cout << text << std::flush;
@@ -373,14 +347,14 @@ void FitTool<Dim>::output_results(Provenance provenance) const {
   auto& log = p_.out == "-" ? std::cerr : std::cout;
   log << fmt::format("pdmls-fit: {} nodes x {} fields x {} timesteps ({} node set{}) from {}; {} queries; {}: {} of {} "
                      "rows ok; fit {:.3f} s, write {:.3f} s -> {}\n",
-                     nodes_.count(), nf, nodes_.frames.size(), groups_.size(), groups_.size() == 1 ? "" : "s",
-                     nodes_.source, points_.size(), support, ok, rows, fit_s_, wall_seconds() - start,
+                     frames_.front().nodes.size(), nf, frames_.size(), groups_.size(), groups_.size() == 1 ? "" : "s",
+                     p_.input, queries_.size(), support, ok, rows, fit_s_, wall_seconds() - start,
                      p_.out == "-" ? "stdout" : p_.out);
 }
 
 // Checks the combination of options, reads everything, then dispatches on the dimension.
 void run(const CLI::App& app, Params p) {
-  const bool lammps_only = app.count("--positions") > 0;
+  p.positions_given = app.count("--positions") > 0;
   if (p.coords.empty()) {
     require(p.format != "csv" && (p.format == "lammps" || looks_like_lammps_dump(p.input)),
             "--coords is required for CSV input (the names of 1 to 3 coordinate columns, e.g. --coords x,y)");
@@ -409,11 +383,9 @@ void run(const CLI::App& app, Params p) {
   require(p.method == "ls" || app.count("--ls-solver") == 0, "--ls-solver applies to --method ls only");
   if (p.threads > 0) omp_set_num_threads(p.threads);
 
-  Nodes nodes = read_nodes(p);
-  require(nodes.lammps || !lammps_only, "--positions applies to LAMMPS dumps only ({} was read as CSV)", p.input);
-  Queries queries = read_queries(p);
   const auto go = [&]<int Dim>() {
-    FitTool<Dim> tool(p, std::move(nodes), std::move(queries));
+    FitTool<Dim> tool(p);
+    tool.setup();
     tool.run();
     tool.output_results(provenance(app, "pdmls-fit"));
   };

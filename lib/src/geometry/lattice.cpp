@@ -4,12 +4,14 @@
 
 namespace pdmls {
 
-template <int Dim>
-Points<Dim> lattice_points(const Vec<Dim>& first, double dx, const std::array<int, Dim>& counts) {
-  require(dx > 0.0, "lattice_points: spacing dx must be positive, got {}", dx);
+namespace {
+
+// Every index tuple of `counts`, axis 0 fastest, mapped to a point by coordinate(d, i).
+template <int Dim, class Coordinate>
+Points<Dim> odometer(const char* who, const std::array<int, Dim>& counts, Coordinate coordinate) {
   std::size_t total = 1;
   for (int d = 0; d < Dim; ++d) {
-    require(counts[d] > 0, "lattice_points: count along axis {} must be positive, got {}", d, counts[d]);
+    require(counts[d] > 0, "{}: count along axis {} must be positive, got {}", who, d, counts[d]);
     total *= static_cast<std::size_t>(counts[d]);
   }
   Points<Dim> points;
@@ -17,7 +19,7 @@ Points<Dim> lattice_points(const Vec<Dim>& first, double dx, const std::array<in
   std::array<int, Dim> i{};
   for (std::size_t k = 0; k < total; ++k) {
     Vec<Dim> p;
-    for (int d = 0; d < Dim; ++d) p[d] = first[d] + i[d] * dx;
+    for (int d = 0; d < Dim; ++d) p[d] = coordinate(d, i[d]);
     points.push_back(p);
     for (int d = 0; d < Dim; ++d) {  // odometer increment, axis 0 fastest
       if (++i[d] < counts[d]) break;
@@ -25,6 +27,21 @@ Points<Dim> lattice_points(const Vec<Dim>& first, double dx, const std::array<in
     }
   }
   return points;
+}
+
+}  // namespace
+
+template <int Dim>
+Points<Dim> lattice_points(const Vec<Dim>& first, double dx, const std::array<int, Dim>& counts) {
+  require(dx > 0.0, "lattice_points: spacing dx must be positive, got {}", dx);
+  return odometer<Dim>("lattice_points", counts, [&](int d, int i) { return first[d] + i * dx; });
+}
+
+template <int Dim>
+Points<Dim> grid_points(const Vec<Dim>& first, const Vec<Dim>& last, const std::array<int, Dim>& counts) {
+  return odometer<Dim>("grid_points", counts, [&](int d, int i) {
+    return counts[d] == 1 ? first[d] : first[d] + i * (last[d] - first[d]) / (counts[d] - 1);
+  });
 }
 
 template <int Dim>
@@ -37,6 +54,9 @@ Points<Dim> centred_lattice_points(double dx, const std::array<int, Dim>& counts
 template Points<1> lattice_points<1>(const Vec<1>&, double, const std::array<int, 1>&);
 template Points<2> lattice_points<2>(const Vec<2>&, double, const std::array<int, 2>&);
 template Points<3> lattice_points<3>(const Vec<3>&, double, const std::array<int, 3>&);
+template Points<1> grid_points<1>(const Vec<1>&, const Vec<1>&, const std::array<int, 1>&);
+template Points<2> grid_points<2>(const Vec<2>&, const Vec<2>&, const std::array<int, 2>&);
+template Points<3> grid_points<3>(const Vec<3>&, const Vec<3>&, const std::array<int, 3>&);
 template Points<1> centred_lattice_points<1>(double, const std::array<int, 1>&);
 template Points<2> centred_lattice_points<2>(double, const std::array<int, 2>&);
 template Points<3> centred_lattice_points<3>(double, const std::array<int, 3>&);

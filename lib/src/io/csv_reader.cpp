@@ -173,4 +173,13 @@ std::vector<double> CsvFile::numbers(std::string_view name) const {
   return values;
 }
 
+std::vector<double> CsvFile::numbers(const std::vector<std::string>& names) const {
+  std::vector<double> values(rows() * names.size());
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const auto column = numbers(names[k]);
+    for (std::size_t r = 0; r < rows(); ++r) values[r * names.size() + k] = column[r];
+  }
+  return values;
+}
+
 }  // namespace pdmls

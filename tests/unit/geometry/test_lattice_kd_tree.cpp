@@ -18,6 +18,20 @@ TEST(Lattice, CentredPlateMatchesTheBookCoordinates) {
   EXPECT_NEAR(p[100][1], -0.235, 1e-15);
 }
 
+TEST(Lattice, GridPointsSpanBothEndsWithAxis0Fastest) {
+  const auto g = grid_points<2>(Vec<2>(0.0, 1.0), Vec<2>(1.0, 0.5), {5, 3});
+  ASSERT_EQ(g.size(), 15U);
+  EXPECT_EQ(g[0], Vec<2>(0.0, 1.0));
+  EXPECT_EQ(g[1], Vec<2>(0.25, 1.0));
+  EXPECT_EQ(g[4], Vec<2>(1.0, 1.0));  // the last point is `last` exactly
+  EXPECT_EQ(g[5], Vec<2>(0.0, 0.75));
+  EXPECT_EQ(g[14], Vec<2>(1.0, 0.5));
+  const auto single = grid_points<3>(Vec<3>(0.1, 0.2, 0.3), Vec<3>(0.1, 9.0, 0.3), {1, 2, 1});
+  ASSERT_EQ(single.size(), 2U);
+  EXPECT_EQ(single[1], Vec<3>(0.1, 9.0, 0.3));
+  EXPECT_THROW((grid_points<1>(Vec<1>(0.0), Vec<1>(1.0), {0})), Error);
+}
+
 TEST(Lattice, RejectsNonPositiveSpacingAndCounts) {
   EXPECT_THROW((lattice_points<1>(Vec<1>(0.0), -1.0, {3})), Error);
   EXPECT_THROW((lattice_points<2>(Vec<2>(0.0, 0.0), 1.0, {3, 0})), Error);

@@ -39,6 +39,7 @@ TEST(CsvFile, ReadsColumnsByNameSkippingCommentsAndBlankLines) {
   EXPECT_EQ(f.numbers("x"), (std::vector<double>{0.5, 0.25}));
   EXPECT_EQ(f.numbers("y"), (std::vector<double>{-1e-3, 3.0}));
   EXPECT_EQ(f.numbers("u, m"), (std::vector<double>{2.0, 4.0}));
+  EXPECT_EQ(f.numbers(std::vector<std::string>{"y", "x"}), (std::vector<double>{-1e-3, 0.5, 3.0, 0.25}));
   EXPECT_EQ(f.cell(1, 2), "too_few_neighbours");  // text columns are fine until asked for as numbers
   EXPECT_TRUE(f.has("status"));
   EXPECT_FALSE(f.has("z"));

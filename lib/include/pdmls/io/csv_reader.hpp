@@ -45,6 +45,9 @@ class CsvFile {
   /// An empty, non-numeric or non-finite cell is an Error(input) "source:line:col: column
   /// 'name': ...". An absent column is the error of `index`.
   [[nodiscard]] std::vector<double> numbers(std::string_view name) const;
+  /// The columns `names` parsed as above, row-major: rows() x names.size(), cell (r, k) at
+  /// r * names.size() + k (e.g. coordinates then fields, one node per row).
+  [[nodiscard]] std::vector<double> numbers(const std::vector<std::string>& names) const;
 
  private:
   struct Cell {
