@@ -3,11 +3,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <system_error>
 
 #include "pdmls/core/error.hpp"
+#include "text_file.hpp"
 
 namespace pdmls {
 namespace {
@@ -82,16 +81,7 @@ const char* parse_finite_number(std::string_view text, double& value) noexcept {
 }
 
 CsvFile CsvFile::read(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    std::error_code ec;
-    const bool exists = std::filesystem::exists(path, ec);
-    fail_input("cannot open '{}': {}", path.string(), exists ? "not readable" : "no such file");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) fail_input("cannot read '{}'", path.string());
-  return parse(std::move(text).str(), path.string());
+  return parse(detail::read_text_file(path), path.string());
 }
 
 CsvFile CsvFile::parse(std::string text, std::string source) {

@@ -2,14 +2,13 @@
 
 #include <algorithm>
 #include <charconv>
-#include <fstream>
 #include <numeric>
-#include <sstream>
 #include <system_error>
 #include <utility>
 
 #include "pdmls/core/error.hpp"
 #include "pdmls/io/csv_reader.hpp"
+#include "text_file.hpp"
 
 namespace pdmls {
 namespace {
@@ -274,16 +273,7 @@ class Parser {
 }  // namespace
 
 LammpsDump LammpsDump::read(const std::filesystem::path& path, const std::vector<std::string>& columns) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    std::error_code ec;
-    fail_input("cannot open '{}': {}", path.string(),
-               std::filesystem::exists(path, ec) ? "not readable" : "no such file");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) fail_input("cannot read '{}'", path.string());
-  return parse(text.str(), path.string(), columns);
+  return parse(detail::read_text_file(path), path.string(), columns);
 }
 
 LammpsDump LammpsDump::parse(std::string_view text, std::string source, const std::vector<std::string>& columns) {
