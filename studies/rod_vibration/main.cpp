@@ -140,7 +140,7 @@ void RodVibrationStudy::setup() {
 
 ProbeFit RodVibrationStudy::fit_nearest(double x) const {
   const int j = std::clamp(static_cast<int>(std::lround(x / scene_.dx - 0.5)), 0, scene_.points - 1);
-  return {"nearest_node", "-", {j}, Eigen::VectorXd::Ones(1), 1};
+  return {"nearest_node", "-", {j}, Eigen::VectorXd::Ones(1), 1, 1.0, "ok", {}, 0.0};
 }
 
 ProbeFit RodVibrationStudy::fit_mls(double x) const {
@@ -150,7 +150,7 @@ ProbeFit RodVibrationStudy::fit_mls(double x) const {
     fail_input("--radius-factor {}: MLS at probe x = {} m is {} ({} nodes with weight for {} basis terms, "
                "condition {:.3g})",
                p_.radius_factor, x, to_string(sf.status), sf.neighbours, mls_->basis().size(), sf.condition);
-  return {"mls", "cholesky", sf.index, sf.phi, sf.neighbours, sf.condition};
+  return {"mls", "cholesky", sf.index, sf.phi, sf.neighbours, sf.condition, "ok", {}, 0.0};
 }
 
 ProbeFit RodVibrationStudy::fit_ls(double x, LsSolver solver) const {
@@ -166,7 +166,7 @@ ProbeFit RodVibrationStudy::fit_ls(double x, LsSolver solver) const {
           p_.ls_degree, p_.radius_factor, x, window.size(), p_.ls_degree + 1);
   const LeastSquaresFit<1> ls(pts, p_.ls_degree, solver);
   ProbeFit f{"ls", to_string(solver), window, Eigen::VectorXd(), static_cast<long>(window.size()), ls.condition(),
-             to_string(ls.status())};
+             to_string(ls.status()), {}, 0.0};
   if (ls.status() == FitStatus::ok) f.w = ls.shape_functions(Vec<1>(x));
   return f;
 }
