@@ -23,13 +23,13 @@
 //   nodes.csv          x_m,y_m,bx_N_m3 and u of ADR, of the direct solve and of Eq. 31 at every node
 //   solvers.csv        solver,steps,residual,max_abs_diff_to_direct_m,wall_s (adr, direct)
 
-#include <algorithm>
 #include <optional>
 
 #include <fmt/format.h>
 
 #include "pdmls/core/timer.hpp"
 #include "pdmls/fit/mls.hpp"
+#include "pdmls/fit/reconstruction.hpp"
 #include "pdmls/geometry/lattice.hpp"
 #include "pdmls/io/cli.hpp"
 #include "pdmls/io/output_files.hpp"
@@ -54,12 +54,17 @@ struct Params {
   std::string out = "reports/data/plate_tension";
 };
 
-// u_x, u_y, eps_xx, eps_yy, eps_xy of an MLS fit of a nodal displacement field.
+// u_x, u_y, eps_xx, eps_yy, eps_xy at query q from the reconstruction of the series pair
+// (2 p, 2 p + 1) = (u_x, u_y); gradients column c * 2 + d holds d(series c) / dx_d.
 using Fitted = Eigen::Matrix<double, 5, 1>;
-Fitted fitted(const ShapeFunctions<2>& sf, const Dofs& u) {
-  const Eigen::Matrix2d h = sf.vector_gradient(u);
-  return (Fitted() << sf.vector_value(u), h(0, 0), h(1, 1), 0.5 * (h(0, 1) + h(1, 0))).finished();
+Fitted fitted(const Reconstruction& r, Eigen::Index q, int p) {
+  const auto& g = r.gradients;
+  return (Fitted() << r.values(q, 2 * p), r.values(q, 2 * p + 1), g(q, 4 * p), g(q, 4 * p + 3),
+          0.5 * (g(q, 4 * p + 1) + g(q, 4 * p + 2))).finished();
 }
+
+// A displacement in the DOF layout read as the nodes x (u_x, u_y) series matrix (the same memory).
+Eigen::Map<const SeriesMatrix> as_series(const Dofs& u) { return {u.data(), u.size() / 2, 2}; }
 
 // fit / Eq. 31 - 1 (> 0: larger in magnitude than Eq. 31, i.e. too soft); empty where Eq. 31 is 0.
 std::optional<double> rel(double fit, double exact) {
@@ -116,10 +121,7 @@ void PlateTensionStudy::setup() {
 // 2. Relax the plate by ADR (the paper), keeping the fitted probe displacements per step,
 //    then solve the same equations directly (the reference for ADR's convergence).
 void PlateTensionStudy::run() {
-  AdrOptions opt;
-  opt.max_steps = p_.steps;
-  opt.tol = p_.tol;
-  opt.mass = p_.plate.adr_mass(opt.dt);
+  const AdrOptions opt{.max_steps = p_.steps, .tol = p_.tol, .dt = 1.0, .mass = p_.plate.adr_mass(1.0)};
   u_ = Dofs::Zero(body_.dofs());
   const double start = wall_seconds();
   adr_ = relax(body_, u_, opt, [&](long step, const Dofs& u, double residual) {
@@ -150,16 +152,20 @@ void PlateTensionStudy::output_results(const Provenance& provenance) const {
   }
   CsvTable summary({"probe_x_m", "probe_y_m", "quantity", "value", "analytic", "rel_err", "recon_rel_err",
                     "direct_rel_err"});
+  SeriesMatrix nodal(body_.size(), 6);  // ADR, direct, Eq. 31
+  nodal << as_series(u_), as_series(direct_.u), as_series(exact_u_);
+  const Reconstruction at_probes = reconstruct(*mls_, probes_, nodal);
   for (std::size_t k = 0; k < np; ++k) {
-    const Fitted v = fitted(probe_fits_[k], u_), e = exact(probes_[k]);
-    const Fitted r = fitted(probe_fits_[k], exact_u_), d = fitted(probe_fits_[k], direct_.u);
+    const auto q = static_cast<Eigen::Index>(k);
+    const Fitted v = fitted(at_probes, q, 0), d = fitted(at_probes, q, 1), r = fitted(at_probes, q, 2);
+    const Fitted e = exact(probes_[k]);
     const char* names[] = {"ux", "uy", "exx", "eyy"};
-    for (int q = 0; q < 4; ++q) {
-      summary.row() << probes_[k][0] << probes_[k][1] << names[q] << v[q] << e[q] << rel(v[q], e[q])
-                    << rel(r[q], e[q]) << rel(d[q], e[q]);
+    for (int i = 0; i < 4; ++i) {
+      summary.row() << probes_[k][0] << probes_[k][1] << names[i] << v[i] << e[i] << rel(v[i], e[i])
+                    << rel(r[i], e[i]) << rel(d[i], e[i]);
       fmt::print("probe ({}, {}) {:>3} = {:.5e} (Eq. 31 {:.5e}): rel err {:.3e}, recon {:.1e}, direct {:.3e}\n",
-                 probes_[k][0], probes_[k][1], names[q], v[q], e[q], rel(v[q], e[q]).value_or(0.0),
-                 rel(r[q], e[q]).value_or(0.0), rel(d[q], e[q]).value_or(0.0));
+                 probes_[k][0], probes_[k][1], names[i], v[i], e[i], rel(v[i], e[i]).value_or(0.0),
+                 rel(r[i], e[i]).value_or(0.0), rel(d[i], e[i]).value_or(0.0));
     }
   }
   // The field on a lattice refinement times finer than the nodes' one, over the nodes' extent.
@@ -168,21 +174,13 @@ void PlateTensionStudy::output_results(const Provenance& provenance) const {
   const int r = p_.field_refinement;
   const Points<2> grid = lattice_points<2>(body_.points().front(), p_.plate.dx / r,
                                            {r * (p_.plate.points_x - 1) + 1, r * (p_.plate.points_y - 1) + 1});
-  std::vector<std::optional<Fitted>> fits(grid.size());
-#pragma omp parallel
-  {
-    ShapeFunctions<2> sf;
-#pragma omp for schedule(static)
-    for (std::size_t k = 0; k < grid.size(); ++k) {
-      mls_->shape_functions(grid[k], sf);
-      if (sf.status == FitStatus::ok) fits[k] = fitted(sf, u_);
-    }
-  }
+  const Reconstruction fits = reconstruct(*mls_, grid, as_series(u_));
   for (std::size_t k = 0; k < grid.size(); ++k) {
-    const Fitted e = exact(grid[k]);
+    const bool ok = fits.status[k] == FitStatus::ok;
+    const Fitted f = fitted(fits, static_cast<Eigen::Index>(k), 0), e = exact(grid[k]);
     field.row() << grid[k][0] << grid[k][1];
-    for (int q = 0; q < 5; ++q) field << (fits[k] ? std::optional<double>((*fits[k])[q]) : std::nullopt);
-    for (int q = 0; q < 5; ++q) field << (fits[k] ? std::optional<double>((*fits[k])[q] - e[q]) : std::nullopt);
+    for (int i = 0; i < 5; ++i) field << (ok ? std::optional<double>(f[i]) : std::nullopt);
+    for (int i = 0; i < 5; ++i) field << (ok ? std::optional<double>(f[i] - e[i]) : std::nullopt);
   }
   CsvTable nodes({"x_m", "y_m", "bx_N_m3", "ux_m", "uy_m", "ux_direct_m", "uy_direct_m", "ux_analytic_m",
                   "uy_analytic_m"});
@@ -205,8 +203,9 @@ void PlateTensionStudy::output_results(const Provenance& provenance) const {
   out.add("nodes.csv", nodes.str(prov));
   out.add("solvers.csv", solvers.str(prov));
   for (const auto& path : out.commit()) fmt::print("wrote {}\n", path.string());
-  const auto not_ok = std::count(fits.begin(), fits.end(), std::nullopt);
-  if (not_ok > 0) fmt::print(stderr, "warning: MLS not ok at {} of {} field points\n", not_ok, grid.size());
+  if (const int k = fits.first_failure(); k >= 0)
+    fmt::print(stderr, "warning: MLS is {} at field point ({}, {}) and maybe others: empty in field.csv\n",
+               to_string(fits.status[k]), grid[k][0], grid[k][1]);
   // Self-check: ADR has converged to the direct solution of the same equations.
   fmt::print("self-check (ADR within 1e-6 of the direct solve: max nodal difference {:.2e} of max |u| {:.3e}): {}\n",
              diff, scale, diff < 1e-6 * scale ? "PASS" : "FAIL");

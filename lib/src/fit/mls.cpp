@@ -135,19 +135,6 @@ Vec<Dim> ShapeFunctions<Dim>::vector_value(const Dofs& u) const {
   return sum;
 }
 
-template <int Dim>
-Eigen::Matrix<double, Dim, Dim> ShapeFunctions<Dim>::vector_gradient(const Dofs& u) const {
-  require(index.empty() || Dim * static_cast<Eigen::Index>(index.back()) + Dim <= u.size(),
-          "ShapeFunctions::vector_gradient: u has {} entries but the support uses node {}", u.size(),
-          index.empty() ? -1 : index.back());
-  require(static_cast<std::size_t>(grad.rows()) == index.size(),
-          "ShapeFunctions::vector_gradient: no gradients were computed (set MlsOptions::gradients)");
-  Eigen::Matrix<double, Dim, Dim> sum = Eigen::Matrix<double, Dim, Dim>::Zero();
-  for (std::size_t k = 0; k < index.size(); ++k)
-    sum += u.segment<Dim>(Dim * static_cast<Eigen::Index>(index[k])) * grad.row(static_cast<Eigen::Index>(k));
-  return sum;
-}
-
 namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();

@@ -512,28 +512,24 @@ TEST(Mls, GradientsAreEmptyUnlessRequested) {
 }
 
 // A displacement-like field in the DOF layout (u_x, u_y interleaved): the vector fit is the
-// fit of each component, and a quadratic basis reproduces a quadratic field and its gradient.
-TEST(Mls, VectorFieldFitIsTheFitOfEachComponent) {
+// fit of each component, and a quadratic basis reproduces a quadratic field.
+TEST(Mls, VectorValueIsTheFitOfEachComponent) {
   MlsOptions options;
   options.degree = 2;
   options.radius = 0.3015;
-  options.gradients = true;
   const auto nodes = lattice_points<2>(Vec<2>(kOffset, -kOffset), 0.1, {12, 9});
   const Mls<2> mls(nodes, options);
   const Polynomial<2> px(2, 41U, nodes[0], 1.0), py(2, 42U, nodes[0], 1.0);
   const Eigen::VectorXd ux = px.at(nodes), uy = py.at(nodes);
   Dofs u(2 * ux.size());
   for (Eigen::Index i = 0; i < ux.size(); ++i) u.segment<2>(2 * i) << ux[i], uy[i];
-  for (const Vec<2> x : {Vec<2>(kOffset + 0.53, -kOffset + 0.41), Vec<2>(kOffset + 0.02, -kOffset + 0.79)}) {
+  for (const Vec<2>& x : {Vec<2>(kOffset + 0.53, -kOffset + 0.41), Vec<2>(kOffset + 0.02, -kOffset + 0.79)}) {
     const auto sf = mls.shape_functions(x);
     const Vec<2> v = sf.vector_value(u);
-    const Eigen::Matrix2d h = sf.vector_gradient(u);
     EXPECT_EQ(v[0], sf.value(ux));
     EXPECT_EQ(v[1], sf.value(uy));
-    EXPECT_LT((h.row(0).transpose() - sf.gradient(ux)).norm(), 1e-12);
-    EXPECT_LT((h.row(1).transpose() - sf.gradient(uy)).norm(), 1e-12);
     EXPECT_NEAR(v[0], px.value(x), 1e-12);
-    EXPECT_LT((h.row(1).transpose() - py.gradient(x)).norm(), 1e-10);
+    EXPECT_NEAR(v[1], py.value(x), 1e-12);
   }
   const auto sf = mls.shape_functions(Vec<2>(kOffset + 0.5, -kOffset + 0.5));
   EXPECT_THROW((void)sf.vector_value(u.head(10)), Error);

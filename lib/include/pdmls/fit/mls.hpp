@@ -62,12 +62,9 @@ struct ShapeFunctions {
   /// Throws Error(input) if `values` is too short or no gradients were computed.
   [[nodiscard]] Vec<Dim> gradient(const Eigen::VectorXd& values) const;
   /// The same for a vector field with Dim components per node in the DOF layout of
-  /// core/types.hpp (component d of node i at u[Dim i + d]), e.g. a PD displacement:
-  /// sum_k phi[k] u_{index[k]}. Throws Error(input) if `u` is too short for `index`.
+  /// core/types.hpp (component d of node i at u[Dim i + d]), e.g. a PD displacement at one
+  /// time step: sum_k phi[k] u_{index[k]}. Throws Error(input) if `u` is too short for `index`.
   [[nodiscard]] Vec<Dim> vector_value(const Dofs& u) const;
-  /// Its gradient H(a, b) = d u_a / d x_b; the small strain is (H + H^T) / 2.
-  /// Precondition as gradient().
-  [[nodiscard]] Eigen::Matrix<double, Dim, Dim> vector_gradient(const Dofs& u) const;
 
   /// Sizes phi to n entries and grad to n x Dim (or 0 x Dim), keeping capacity. Entries are unspecified.
   void resize(int n, bool with_gradients);
