@@ -33,17 +33,12 @@ Points<2> PlateScene::points() const {
 }
 
 BodySetup<2> PlateScene::setup() const {
-  BodySetup<2> s;
-  s.points = points();
-  s.volumes.assign(s.points.size(), dx * dx * thickness());
-  s.spacing = dx;
-  s.horizon = horizon();
-  s.micromodulus = micromodulus();
-  s.density = density;
-  s.youngs_modulus = youngs_modulus;
-  s.partial_volume = partial_volume;
-  s.surface_correction = surface_correction;
-  return s;
+  Points<2> x = points();
+  const std::vector<double> volumes(x.size(), dx * dx * thickness());
+  return {.points = std::move(x), .volumes = volumes, .spacing = dx, .horizon = horizon(),
+          .micromodulus = micromodulus(), .density = density, .youngs_modulus = youngs_modulus,
+          .partial_volume = partial_volume, .surface_correction = surface_correction,
+          .fixed = {}, .critical_stretch = std::nullopt};  // free, and no bond breaks
 }
 
 Body<2> PlateScene::body() const {
