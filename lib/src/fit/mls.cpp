@@ -474,16 +474,6 @@ Points<Dim> checked(Points<Dim> nodes, const MlsOptions& options) {
   return nodes;
 }
 
-int severity(FitStatus status) {
-  switch (status) {
-    case FitStatus::ok: return 0;
-    case FitStatus::ill_conditioned: return 1;
-    case FitStatus::singular: return 2;
-    case FitStatus::too_few_neighbours: return 3;
-  }
-  return 4;
-}
-
 }  // namespace
 
 // ---------------------------------------------------------------------------------------

@@ -624,11 +624,12 @@ TEST(LeaveOneOut, ClosedFormEqualsExplicitRefits) {
   for (int i = 0; i < 14; ++i) nodes.emplace_back(kOffset + 0.1 * (i + jitter(rng)));
   Eigen::VectorXd y(14);
   for (int i = 0; i < 14; ++i) y[i] = std::sin(7.0 * (nodes[static_cast<std::size_t>(i)][0] - kOffset));
-  for (const int degree : {1, 2}) {
-    for (const Weight weight : {Weight{WeightKind::cubic_spline}, Weight{WeightKind::exponential, 0.5}}) {
+  for (const int degree : {1, 2, 3}) {
+    for (const Weight weight : {Weight{WeightKind::cubic_spline}, Weight{WeightKind::quartic_spline},
+                                Weight{WeightKind::exponential, 0.5}, Weight{WeightKind::exponential_shifted, 0.3}}) {
       MlsOptions options;
       options.degree = degree;
-      options.radius = 0.45;
+      options.radius = degree < 3 ? 0.45 : 0.6;  // a cubic needs 4 nodes once node i is left out
       options.weight = weight;
       const Mls<1> mls(nodes, options);
       const LeaveOneOut loo = leave_one_out(mls, y);

@@ -14,4 +14,8 @@ enum class FitStatus {
 /// "ok", "too_few_neighbours", "singular", "ill_conditioned".
 [[nodiscard]] const char* to_string(FitStatus status) noexcept;
 
+/// How bad a status is, for reporting the worst of several fits:
+/// ok (0) < ill_conditioned (1) < singular (2) < too_few_neighbours (3).
+[[nodiscard]] int severity(FitStatus status) noexcept;
+
 }  // namespace pdmls
