@@ -520,6 +520,33 @@ ShapeFunctions<Dim> Mls<Dim>::shape_functions(const Vec<Dim>& x) const {
   return out;
 }
 
+namespace {
+
+// Below this 1 - Phi_i(x_i) the closed form divides a difference of nearly equal numbers by a
+// nearly vanishing one: rounding in Phi (eps cond(A)) would be amplified more than 1e4 times.
+constexpr double kLeaveOneOutRefitBelow = 1e-4;
+
+// y_i minus the fit at x_i of the nodes of i's support other than i (the same fit as an Mls
+// over all other nodes: no node outside the support has weight at x_i). Returns its status.
+template <int Dim>
+FitStatus refit_without(const Mls<Dim>& mls, const ShapeFunctions<Dim>& sf, int i, const Eigen::VectorXd& values,
+                        double& residual) {
+  Points<Dim> others;
+  Eigen::VectorXd others_values(static_cast<Eigen::Index>(sf.index.size()) - 1);
+  for (const int j : sf.index) {
+    if (j == i) continue;
+    others_values[static_cast<Eigen::Index>(others.size())] = values[j];
+    others.push_back(mls.nodes()[static_cast<std::size_t>(j)]);
+  }
+  if (others.empty()) return FitStatus::too_few_neighbours;
+  ShapeFunctions<Dim> refit;
+  Mls<Dim>(std::move(others), mls.options()).shape_functions(mls.nodes()[static_cast<std::size_t>(i)], refit);
+  if (refit.status == FitStatus::ok) residual = values[i] - refit.value(others_values);
+  return refit.status;
+}
+
+}  // namespace
+
 template <int Dim>
 LeaveOneOut leave_one_out(const Mls<Dim>& mls, const Eigen::VectorXd& values) {
   const auto& nodes = mls.nodes();
@@ -538,10 +565,15 @@ LeaveOneOut leave_one_out(const Mls<Dim>& mls, const Eigen::VectorXd& values) {
       // Node i is at distance 0, so it is always in its own support.
       const double phi_ii = sf.phi[it - sf.index.begin()];
       const double denominator = 1.0 - phi_ii;
+      double r = std::numeric_limits<double>::quiet_NaN();
       if (std::abs(denominator) < 1e-12) {
         status = FitStatus::singular;
+      } else if (std::abs(denominator) < kLeaveOneOutRefitBelow) {
+        status = refit_without(mls, sf, static_cast<int>(i), values, r);
       } else {
-        const double r = (values[i] - sf.value(values)) / denominator;
+        r = (values[i] - sf.value(values)) / denominator;
+      }
+      if (status == FitStatus::ok) {
         result.residual[i] = r;
         sum_squares += r * r;
         ++valid;

@@ -655,6 +655,32 @@ TEST(LeaveOneOut, ClosedFormEqualsExplicitRefits) {
   }
 }
 
+TEST(LeaveOneOut, NearlyInterpolatingFitsEqualExplicitRefitsToo) {
+  // The paper's Sec. 5 data with a narrow exponential weight: at the end nodes the fit nearly
+  // interpolates (1 - Phi_ii ~ 2e-11 at x = 2), where the closed form alone loses most digits.
+  Points<1> nodes;
+  Eigen::VectorXd y(41);
+  for (int i = 0; i < 41; ++i) {
+    const double x = 0.05 * i;
+    nodes.emplace_back(x);
+    y[i] = (std::pow(x * x - 1.0, 3) + 0.5) * std::sin(2.0 * x);
+  }
+  MlsOptions options;
+  options.degree = 2;
+  options.radius = 3.015 * 0.05;
+  options.weight = Weight{WeightKind::exponential, 0.2};
+  const LeaveOneOut loo = leave_one_out(Mls<1>(nodes, options), y);
+  ASSERT_EQ(loo.status, FitStatus::ok);
+  for (int i = 0; i < 41; ++i) {
+    Points<1> others = nodes;
+    others.erase(others.begin() + i);
+    Eigen::VectorXd y_others(40);
+    y_others << y.head(i), y.tail(40 - i);
+    const double explicit_residual = y[i] - Mls<1>(others, options).shape_functions(nodes[static_cast<std::size_t>(i)]).value(y_others);
+    EXPECT_NEAR(loo.residual[i], explicit_residual, 1e-9 * (1.0 + std::abs(explicit_residual))) << "node " << i;
+  }
+}
+
 TEST(LeaveOneOut, VanishesForReproducedPolynomials) {
   const auto nodes = lattice_points<2>(Vec<2>(0.0, 0.0), 0.1, {12, 12});
   MlsOptions options;

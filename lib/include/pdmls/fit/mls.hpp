@@ -117,11 +117,15 @@ class Mls {
 /// Leave-one-out residuals at the nodes, from the exact closed form
 /// r_i = (y_i - yhat_i) / (1 - Phi_i(x_i)) (no refits). Exact because the weights of the fit
 /// at x_i do not depend on the values: removing node i is a rank-one change of A(x_i).
+/// Where 1 - Phi_i(x_i) < 1e-4 (a nearly interpolating fit, e.g. a narrow exponential weight)
+/// the closed form would amplify the rounding in Phi by more than 1e4, so r_i comes from an
+/// explicit refit at x_i over i's support without node i.
 struct LeaveOneOut {
   Eigen::VectorXd residual;   ///< r_i per node; NaN where the node's fit is not ok
   double rms = 0.0;           ///< RMS over the nodes whose residual is valid (NaN if none is)
   /// Worst status met, by severity ok < ill_conditioned < singular < too_few_neighbours;
-  /// singular also when |1 - Phi_i(x_i)| < 1e-12 (node i alone decides its own fit).
+  /// singular also when |1 - Phi_i(x_i)| < 1e-12 (node i alone decides its own fit); a refit's
+  /// own status when it is not ok.
   FitStatus status = FitStatus::ok;
   int worst_node = -1;        ///< the first node with that worst status (-1 if all ok)
 };
