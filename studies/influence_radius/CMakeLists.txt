@@ -1,0 +1,2 @@
+add_executable(influence_radius main.cpp)
+target_link_libraries(influence_radius PRIVATE pdmls_curve_fit)

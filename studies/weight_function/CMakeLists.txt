@@ -1,0 +1,2 @@
+add_executable(weight_function main.cpp)
+target_link_libraries(weight_function PRIVATE pdmls_curve_fit)
