@@ -23,7 +23,7 @@ do for [run in "exact noise"] {
     spline[k] = STATS_min
   }
   set title (run eq "exact" ? "exact data" : "1% noise")
-  if (run eq "exact") { set yrange [3e-5:1] } else { set yrange [1e-2:1] }
+  if (run eq "exact") { set yrange [1e-6:1] } else { set yrange [3e-3:1] }
   plot for [k=1:3] m using (pick(k, "exponential") ? column("alpha") : NaN):"rms_err" \
          with linespoints ls (10 + k) title sprintf("truncated, degree %d", k), \
        for [k=1:3] m using (pick(k, "exponential-shifted") ? column("alpha") : NaN):"rms_err" \
