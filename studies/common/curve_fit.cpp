@@ -112,6 +112,10 @@ std::string Combination::label() const {
   return fmt::format("k{}_{}{}_r{:g}", degree, weight.name(), a, radius_factor);
 }
 
+void add_sweep_option(CLI::App& app, const std::string& name, std::vector<double>& sweep, const std::string& what) {
+  app.add_option(name, sweep, what + ": from,to,step (step 0: none)")->delimiter(',')->expected(3);
+}
+
 std::vector<double> values_with_sweep(const std::vector<double>& paper, const std::vector<double>& sweep,
                                       const std::string& option) {
   require(sweep.size() == 3, "{}: expected from,to,step (3 numbers), got {}", option, sweep.size());

@@ -74,6 +74,9 @@ struct CurveStudyOptions {
   void add_options(CLI::App& app);
 };
 
+/// Binds a "from,to,step" sweep option (`what` says what the values are for).
+void add_sweep_option(CLI::App& app, const std::string& name, std::vector<double>& sweep, const std::string& what);
+
 /// A "from,to,step" sweep option (step 0: none) validated and expanded, merged with the
 /// paper's values, sorted and without duplicates. Throws Error(input) naming `option`.
 [[nodiscard]] std::vector<double> values_with_sweep(const std::vector<double>& paper, const std::vector<double>& sweep,

@@ -169,9 +169,7 @@ int main(int argc, char** argv) {
   app->add_option("--radius-factors", p.radius_factors, "The paper's support radii R / delta (Fig. 10), comma separated")
       ->delimiter(',')
       ->check(CLI::Range(0.01, 100.0));
-  app->add_option("--radius-sweep", p.radius_sweep, "More R / delta for the error-vs-radius curves: from,to,step (step 0: none)")
-      ->delimiter(',')
-      ->expected(3);
+  add_sweep_option(*app, "--radius-sweep", p.radius_sweep, "More R / delta for the error-vs-radius curves");
   app->add_option("--claim-weight", p.claim_weight, "Weight the paper's radius claims are tested with")
       ->check(CLI::IsMember({"exponential", "exponential-shifted", "cubic-spline", "quartic-spline"}));
   app->add_option("--claim-alpha", p.claim_alpha, "Alpha of the claim weight if exponential (one of --alphas)")

@@ -179,9 +179,7 @@ int main(int argc, char** argv) {
   auto app = make_app("Weight function (paper Sec. 5.1, Figs. 8-9): MLS weights measured on the Sec. 5 curve",
                       "weight_function");
   p.common.add_options(*app);
-  app->add_option("--alpha-sweep", p.alpha_sweep, "More alphas for the error-vs-alpha curves: from,to,step (step 0: none)")
-      ->delimiter(',')
-      ->expected(3);
+  add_sweep_option(*app, "--alpha-sweep", p.alpha_sweep, "More alphas for the error-vs-alpha curves");
   app->add_option("--radius-factor", p.radius_factor, "MLS support radius R / delta")->check(CLI::Range(0.01, 100.0));
   return run_main(*app, argc, argv, [&] {
     fmt::print("{}\n", options_line(*app));

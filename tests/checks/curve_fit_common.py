@@ -16,6 +16,28 @@ METRICS = COLUMNS[4:13]
 STATUSES = {"ok", "too_few_neighbours", "singular", "ill_conditioned", "loocv_singular", "loocv_too_few_neighbours",
             "loocv_ill_conditioned"}
 FILES = ("metrics.csv", "curves.csv", "nodes.csv", "claims.csv", "selection.csv")
+NOISE = ("--noise", "0.01", "--seed", "1")
+
+
+def run_study(tmp_path_factory, study, *extra):
+    """The study with its default scene and --select loocv (plus `extra`) into a fresh folder."""
+    d = tmp_path_factory.mktemp(study)
+    run(study, "--config", f"studies/{study}/{study}.toml", "--select", "loocv", *extra, "--out", d)
+    return d
+
+
+def claims_by_id(d):
+    t = Table(d / "claims.csv")
+    return {r["id"]: r for r in (dict(zip(t.columns, c)) for c in t.rows)}
+
+
+def verdict(held, degrees=(1, 2, 3)):
+    """The verdict the studies write when a claim holds for the basis degrees `held`."""
+    if len(held) == len(degrees):
+        return "holds"
+    if not held:
+        return "does not hold"
+    return "depends on basis degree (holds for " + " and ".join(f"k={k}" for k in held) + ")"
 
 
 def row(table, degree, weight, alpha, radius):

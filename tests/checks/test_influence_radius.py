@@ -13,26 +13,21 @@
 import pytest
 
 from conftest import Table, run
-from curve_fit_common import (check_against_reference, check_bad_input, check_layout, check_noise,
-                              check_selection, mls1d, row)
+from curve_fit_common import (NOISE, check_against_reference, check_bad_input, check_layout, check_noise,
+                              check_selection, claims_by_id, mls1d, row, run_study, verdict)
 
-SCENE = "studies/influence_radius/influence_radius.toml"
 CASES = [(1, "cubic-spline", None, 0.5), (2, "cubic-spline", None, 0.5), (3, "cubic-spline", None, 0.5),
          (2, "quartic-spline", None, 1.5), (3, "exponential", 0.4, 2.0), (2, "exponential-shifted", 0.2, 0.7)]
 
 
 @pytest.fixture(scope="module")
 def out(tmp_path_factory):
-    d = tmp_path_factory.mktemp("radius")
-    run("influence_radius", "--config", SCENE, "--select", "loocv", "--out", d)
-    return d
+    return run_study(tmp_path_factory, "influence_radius")
 
 
 @pytest.fixture(scope="module")
 def noisy(tmp_path_factory):
-    d = tmp_path_factory.mktemp("radius-noise")
-    run("influence_radius", "--config", SCENE, "--select", "loocv", "--noise", "0.01", "--seed", "1", "--out", d)
-    return d
+    return run_study(tmp_path_factory, "influence_radius", *NOISE)
 
 
 def test_layout_and_one_row_per_combination(out):
@@ -71,8 +66,7 @@ def test_smallest_usable_radius_agrees_with_a_neighbour_count(out):
 def test_threshold_free_verdicts_follow_from_the_metrics(out, noisy):
     for d in (out, noisy):
         t = Table(d / "metrics.csv")
-        claims = {r["id"]: r for r in (dict(zip(Table(d / "claims.csv").columns, c))
-                                       for c in Table(d / "claims.csv").rows)}
+        claims = claims_by_id(d)
         assert sorted(claims) == ["R1", "R2", "R3", "R4"]
         held = []
         for k in (1, 2, 3):
@@ -81,8 +75,7 @@ def test_threshold_free_verdicts_follow_from_the_metrics(out, noisy):
                         for c in ("rms_err", "rms_err_boundary"))
             if rises:
                 held.append(k)
-        expected = {3: "holds", 0: "does not hold"}.get(
-            len(held), "depends on basis degree (holds for " + " and ".join(f"k={k}" for k in held) + ")")
+        expected = verdict(held)
         assert claims["R2"]["verdict"] == expected, claims["R2"]
 
 

@@ -13,26 +13,21 @@
 import pytest
 
 from conftest import Table, run
-from curve_fit_common import (check_against_reference, check_bad_input, check_layout, check_noise,
-                              check_selection, mls1d, row)
+from curve_fit_common import (NOISE, check_against_reference, check_bad_input, check_layout, check_noise,
+                              check_selection, claims_by_id, mls1d, row, run_study, verdict)
 
-SCENE = "studies/weight_function/weight_function.toml"
 CASES = [(1, "exponential", 0.5, 1.0), (2, "exponential", 0.2, 1.0), (2, "exponential-shifted", 0.4, 1.0),
          (2, "quartic-spline", None, 1.0), (3, "cubic-spline", None, 1.0), (3, "exponential", 0.2, 1.0)]
 
 
 @pytest.fixture(scope="module")
 def out(tmp_path_factory):
-    d = tmp_path_factory.mktemp("weight")
-    run("weight_function", "--config", SCENE, "--select", "loocv", "--out", d)
-    return d
+    return run_study(tmp_path_factory, "weight_function")
 
 
 @pytest.fixture(scope="module")
 def noisy(tmp_path_factory):
-    d = tmp_path_factory.mktemp("weight-noise")
-    run("weight_function", "--config", SCENE, "--select", "loocv", "--noise", "0.01", "--seed", "1", "--out", d)
-    return d
+    return run_study(tmp_path_factory, "weight_function", *NOISE)
 
 
 def test_layout_and_one_row_per_combination(out):
@@ -72,13 +67,11 @@ def test_the_truncated_exponential_jumps_and_its_shifted_form_does_not(out):
 def test_threshold_free_verdicts_follow_from_the_metrics(out, noisy):
     for d in (out, noisy):
         t = Table(d / "metrics.csv")
-        claims = {r["id"]: r for r in (dict(zip(Table(d / "claims.csv").columns, c))
-                                       for c in Table(d / "claims.csv").rows)}
+        claims = claims_by_id(d)
         assert sorted(claims) == [f"W{i}" for i in range(1, 9)]
         held = [k for k in (1, 2, 3) if float(row(t, k, "cubic-spline", None, 1.0)["rms_err"])
                 < float(row(t, k, "quartic-spline", None, 1.0)["rms_err"])]
-        expected = {3: "holds", 0: "does not hold"}.get(
-            len(held), "depends on basis degree (holds for " + " and ".join(f"k={k}" for k in held) + ")")
+        expected = verdict(held)
         assert claims["W6"]["verdict"] == expected, claims["W6"]
 
 
