@@ -7,11 +7,13 @@
 #include <random>
 
 #include <fmt/format.h>
+#include <omp.h>
 
 #include "pdmls/core/error.hpp"
 #include "pdmls/core/timer.hpp"
 #include "pdmls/fit/curve_metrics.hpp"
 #include "pdmls/fit/mls.hpp"
+#include "pdmls/fit/reconstruction.hpp"
 #include "pdmls/io/output_files.hpp"
 
 namespace pdmls {
@@ -149,6 +151,9 @@ std::vector<Combination> combinations(const std::vector<int>& degrees, const std
 
 std::vector<Metrics> evaluate_all(const CurveStudyOptions& options, const std::vector<Combination>& combinations,
                                   const Eigen::VectorXd& values) {
+  // Thousands of 2001-point grids, one after the other: OpenMP threads inside reconstruct() would
+  // cost more (start-up, spinning workers next to the timed loop) than they save.
+  omp_set_num_threads(1);
   std::vector<Metrics> rows;
   for (const auto& c : combinations)
     rows.push_back(evaluate(options.data, c, values, (c.paper ? 10.0 : 1.0) * options.timing_seconds,
@@ -170,15 +175,15 @@ Metrics evaluate(const CurveData& data, const Combination& c, const Eigen::Vecto
   const Mls<1> mls(data.node_points(), options);
   const Eigen::VectorXd x = data.eval_x();
   const Eigen::Index n = x.size();
-  Eigen::VectorXd fit(n), truth(n);
+  Points<1> queries;
+  for (Eigen::Index k = 0; k < n; ++k) queries.emplace_back(x[k]);
+  const Reconstruction grid = reconstruct(mls, queries, SeriesMatrix(values));
+  const FitStatus worst = *std::max_element(grid.status.begin(), grid.status.end(),
+                                            [](FitStatus a, FitStatus b) { return severity(a) < severity(b); });
+  const Eigen::VectorXd fit = grid.values.col(0);
+  Eigen::VectorXd truth(n);
   std::vector<bool> boundary(static_cast<std::size_t>(n)), interior(static_cast<std::size_t>(n));
-  ShapeFunctions<1> sf;
-  FitStatus worst = FitStatus::ok;
-  double max_cond = 0.0;
   for (Eigen::Index k = 0; k < n; ++k) {
-    mls.shape_functions(Vec<1>(x[k]), sf);
-    if (severity(sf.status) > severity(worst)) worst = sf.status;
-    if (sf.status == FitStatus::ok) fit[k] = sf.value(values), max_cond = std::max(max_cond, sf.condition);
     truth[k] = CurveData::truth(x[k]);
     boundary[static_cast<std::size_t>(k)] = x[k] - data.x_min <= data.horizon() || data.x_max - x[k] <= data.horizon();
     interior[static_cast<std::size_t>(k)] = !boundary[static_cast<std::size_t>(k)];
@@ -194,13 +199,16 @@ Metrics evaluate(const CurveData& data, const Combination& c, const Eigen::Vecto
   m.rms_err_boundary = rms_where(err, boundary);
   m.spurious_extrema = spurious_extrema(fit, truth);
   m.max_jump = max_jump(fit, truth);
-  m.max_cond = max_cond;
+  m.max_cond = *std::max_element(grid.condition.begin(), grid.condition.end());
   const LeaveOneOut loo = leave_one_out(mls, values);
   if (loo.status == FitStatus::ok)
     m.loocv_rms = loo.rms;
   else
     m.status = std::string("loocv_") + to_string(loo.status);
-  // The best of five batch means: interference from other processes only ever adds time.
+  // Timed serially (reconstruct() shares the queries among OpenMP threads, and a thread-CPU clock
+  // would see only this thread's share): shape functions + value per point, the best of five
+  // batch means, since interference from other processes only ever adds time.
+  ShapeFunctions<1> sf;
   volatile double sink = 0.0;  // keeps the timed work from being optimised away
   double seconds = std::numeric_limits<double>::infinity();
   for (int batch = 0; batch < 5; ++batch)

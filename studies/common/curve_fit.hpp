@@ -105,8 +105,8 @@ struct Metrics {
   [[nodiscard]] bool ok() const { return rms_err.has_value(); }
 };
 
-/// evaluate() for every combination, in order; the paper's combinations (whose timings the
-/// claims compare) are timed 10 times as long as the sweeps. Prints a count.
+/// evaluate() for every combination, in order, on one OpenMP thread; the paper's combinations
+/// (whose timings the claims compare) are timed 10 times as long as the sweeps. Prints a count.
 [[nodiscard]] std::vector<Metrics> evaluate_all(const CurveStudyOptions& options,
                                                 const std::vector<Combination>& combinations,
                                                 const Eigen::VectorXd& values);
