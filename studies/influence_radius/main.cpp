@@ -68,6 +68,8 @@ void InfluenceRadiusStudy::setup() {
   claim_weight_ = Weight::parse(p_.claim_weight, p_.claim_alpha);
   require(std::find(c.weights.begin(), c.weights.end(), p_.claim_weight) != c.weights.end(),
           "--claim-weight {} is not among --weights", p_.claim_weight);
+  require(!claim_weight_.uses_alpha() || std::find(c.alphas.begin(), c.alphas.end(), p_.claim_alpha) != c.alphas.end(),
+          "--claim-alpha {} is not among --alphas", p_.claim_alpha);
   radii_ = values_with_sweep(p_.radius_factors, p_.radius_sweep, "--radius-sweep");
   combinations_ = combinations(c.degrees, c.weights, c.alphas, c.alphas, radii_, p_.radius_factors);
   values_ = c.data.data_values();
