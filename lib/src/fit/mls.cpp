@@ -301,7 +301,7 @@ struct Workspace {
 
 // Weights w(d_k) of the support nodes into out.phi (overwritten by phi later); returns the
 // number with w > 0. d is clamped to 1: a node is in the support iff |x_i - x|^2 <= R^2
-// (the kd-tree's test), and rounding in |x_i - x| / R must not push it outside.
+// (the neighbour search's test), and rounding in |x_i - x| / R must not push it outside.
 template <WeightKind Kind, int Dim>
 int weights_of(const Points<Dim>& nodes, const Vec<Dim>& x, double inv_r, double alpha, ShapeFunctions<Dim>& out) {
   int positive = 0;
@@ -492,7 +492,7 @@ Points<Dim> checked(Points<Dim> nodes, const MlsOptions& options) {
 
 template <int Dim>
 Mls<Dim>::Mls(Points<Dim> nodes, const MlsOptions& options)
-    : tree_(checked<Dim>(std::move(nodes), options)), options_(options), basis_(options.degree) {}
+    : search_(checked<Dim>(std::move(nodes), options), options.radius), options_(options), basis_(options.degree) {}
 
 template <int Dim>
 void Mls<Dim>::shape_functions(const Vec<Dim>& x, ShapeFunctions<Dim>& out) const {
@@ -505,8 +505,8 @@ void Mls<Dim>::shape_functions(const Vec<Dim>& x, ShapeFunctions<Dim>& out) cons
     out.status = FitStatus::too_few_neighbours;
     return;
   }
-  tree_.within(x, options_.radius, out.index);
-  const auto& nodes = tree_.points();
+  search_.within(x, options_.radius, out.index);
+  const auto& nodes = search_.points();
   switch (options_.degree) {
     case 0: fill_fixed<Dim, 0>(nodes, x, options_, out); break;
     case 1: fill_fixed<Dim, 1>(nodes, x, options_, out); break;

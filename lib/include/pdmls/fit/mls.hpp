@@ -12,7 +12,7 @@
 #include "pdmls/fit/basis.hpp"
 #include "pdmls/fit/status.hpp"
 #include "pdmls/fit/weight.hpp"
-#include "pdmls/geometry/kd_tree.hpp"
+#include "pdmls/geometry/cell_list.hpp"
 
 namespace pdmls {
 
@@ -100,7 +100,7 @@ class Mls {
   /// max_condition, or a non-positive alpha for an exponential weight.
   Mls(Points<Dim> nodes, const MlsOptions& options);
 
-  [[nodiscard]] const Points<Dim>& nodes() const noexcept { return tree_.points(); }
+  [[nodiscard]] const Points<Dim>& nodes() const noexcept { return search_.points(); }
   [[nodiscard]] const MlsOptions& options() const noexcept { return options_; }
   [[nodiscard]] const PolynomialBasis<Dim>& basis() const noexcept { return basis_; }
 
@@ -113,7 +113,7 @@ class Mls {
   [[nodiscard]] ShapeFunctions<Dim> shape_functions(const Vec<Dim>& x) const;
 
  private:
-  KdTree<Dim> tree_;
+  CellList<Dim> search_;  ///< cells of side R: a support is the ball of radius R (ascending indices)
   MlsOptions options_;
   PolynomialBasis<Dim> basis_;
 };

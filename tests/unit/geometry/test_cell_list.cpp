@@ -1,0 +1,89 @@
+#include <limits>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "pdmls/core/error.hpp"
+#include "pdmls/geometry/cell_list.hpp"
+#include "pdmls/geometry/lattice.hpp"
+
+namespace pdmls {
+namespace {
+
+template <int Dim>
+std::vector<int> brute_force(const Points<Dim>& points, const Vec<Dim>& x, double r) {
+  std::vector<int> found;
+  for (int j = 0; j < static_cast<int>(points.size()); ++j)
+    if ((points[j] - x).squaredNorm() <= r * r) found.push_back(j);
+  return found;
+}
+
+// Random points, queries on nodes (the inclusive boundary), between them and outside the box,
+// radii below, at and above the cell size.
+template <int Dim>
+void expect_same_as_brute_force(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Points<Dim> points(800);
+  for (auto& p : points)
+    for (int d = 0; d < Dim; ++d) p[d] = unit(rng);
+  const CellList<Dim> cells(points, 0.1);
+  std::vector<int> found;
+  for (int q = 0; q < 150; ++q) {
+    Vec<Dim> x = points[static_cast<std::size_t>(q * 5)];
+    if (q % 3 == 1)
+      for (int d = 0; d < Dim; ++d) x[d] = -0.2 + 1.4 * unit(rng);
+    const double r = q % 3 == 2 ? 0.1 : 0.02 + 0.25 * unit(rng);
+    cells.within(x, r, found);
+    ASSERT_EQ(found, brute_force<Dim>(points, x, r)) << "seed " << seed << " query " << q;
+  }
+}
+
+TEST(CellList, RadiusSearchEqualsBruteForceIn1D2D3D) {
+  expect_same_as_brute_force<1>(21U);
+  expect_same_as_brute_force<2>(22U);
+  expect_same_as_brute_force<3>(23U);
+}
+
+TEST(CellList, RadiusIsInclusiveOnALattice) {
+  // Lattice distances hit the radius exactly, and cell boundaries fall on nodes.
+  const auto points = lattice_points<2>(Vec<2>(-1.0, 0.5), 0.25, {9, 7});
+  const CellList<2> cells(points, 0.5);
+  std::vector<int> found;
+  for (const auto& x : points) {
+    cells.within(x, 0.5, found);
+    ASSERT_EQ(found, brute_force<2>(points, x, 0.5));
+  }
+  cells.within(points[4], 0.5, found);
+  EXPECT_EQ(found, (std::vector<int>{2, 3, 4, 5, 6, 12, 13, 14, 22}));
+}
+
+TEST(CellList, DistantClustersCoarsenTheGridAndStayExact) {
+  // Two clusters 1e6 cell sizes apart: a grid of cells of the side asked for would need 1e12
+  // cells in 2D, so the side grows; the sets found do not change.
+  Points<2> points = lattice_points<2>(Vec<2>(0.0, 0.0), 0.01, {20, 20});
+  for (const auto& p : lattice_points<2>(Vec<2>(1e4, 1e4), 0.01, {20, 20})) points.push_back(p);
+  const CellList<2> cells(points, 0.01);
+  EXPECT_GT(cells.cell_size(), 0.01);
+  std::vector<int> found;
+  for (const std::size_t i : {0UL, 210UL, 399UL, 400UL, 615UL, 799UL}) {
+    cells.within(points[i], 0.03, found);
+    EXPECT_EQ(found, brute_force<2>(points, points[i], 0.03)) << "point " << i;
+  }
+}
+
+TEST(CellList, NonFiniteQueryFindsNothingAndBadInputThrows) {
+  const auto points = lattice_points<1>(Vec<1>(0.0), 0.1, {11});
+  const CellList<1> cells(points, 0.3);
+  std::vector<int> found{1, 2};
+  cells.within(Vec<1>(std::numeric_limits<double>::quiet_NaN()), 0.3, found);
+  EXPECT_TRUE(found.empty());
+  EXPECT_THROW(cells.within(Vec<1>(0.5), -1.0, found), Error);
+  EXPECT_THROW(cells.within(Vec<1>(0.5), std::numeric_limits<double>::infinity(), found), Error);
+  EXPECT_THROW(CellList<1>(Points<1>{}, 1.0), Error);
+  EXPECT_THROW(CellList<1>(points, 0.0), Error);
+  EXPECT_THROW(CellList<1>(Points<1>{Vec<1>(std::numeric_limits<double>::infinity())}, 1.0), Error);
+}
+
+}  // namespace
+}  // namespace pdmls
