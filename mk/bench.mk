@@ -1,0 +1,26 @@
+# bench: the Google Benchmark suites (every bench/*.cpp, one binary pdmls_bench) as JSON, and
+# bench/compare_scipy.py (pdmls's MLS next to scipy on the same data, in one run) as CSV; the
+# report's benchmark and peer sections read them. Both run inside all-figures.
+#   make bench           re-run the benchmarks       -> reports/data/bench/pdmls_bench.json
+#   make compare_scipy   re-run the scipy comparison -> reports/data/compare_scipy/*.csv
+BENCH_JSON  := reports/data/bench/pdmls_bench.json
+SCIPY_DATA  := reports/data/compare_scipy
+SCIPY_CSV   := $(SCIPY_DATA)/results.csv
+REPORT_DATA += $(BENCH_JSON) $(SCIPY_CSV)
+
+$(BENCH_JSON): $(BIN)/pdmls_bench
+	@mkdir -p $(@D)
+	$(BIN)/pdmls_bench --benchmark_min_time=0.2 --benchmark_out_format=json --benchmark_out=$@.tmp \
+	  --benchmark_context=git=$$(git describe --always --dirty),omp_wait_policy=$$OMP_WAIT_POLICY && mv $@.tmp $@
+
+$(SCIPY_CSV): bench/compare_scipy.py $(BIN)/pdmls-fit $(BIN)/rod_vibration
+	$(PY) bench/compare_scipy.py --out $(SCIPY_DATA)
+
+.PHONY: bench compare_scipy
+bench: build
+	@rm -f $(BENCH_JSON)
+	$(MAKE) --no-print-directory $(BENCH_JSON)
+
+compare_scipy: build
+	@rm -f $(SCIPY_CSV)
+	$(MAKE) --no-print-directory $(SCIPY_CSV)

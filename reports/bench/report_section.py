@@ -1,0 +1,139 @@
+"""REPORT.md section for the Google Benchmark suites (issue 7): targets as ratios from one run,
+the 2-thread speedups, the fitted growth of the force loop, and every benchmark."""
+import json
+
+UNIT = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+PAPER_MLS_S, PAPER_LS_S = 1.136, 1.109  # the paper's timings "for one point" (i7-7700HQ)
+
+
+def _seconds(b, key="real_time"):
+    return b[key] * UNIT[b["time_unit"]]
+
+
+def _lammps_ns_per_bond(ctx):
+    """LAMMPS peri/pmb's cost per ordered bond measured by lammps_compare, if it ran."""
+    path = ctx.data / "lammps_compare" / "timing.csv"
+    if not path.exists():
+        return None
+    rows = [r for r in ctx.table(path) if r.get("code", "").lower().startswith("lammps")]
+    return (float(rows[0]["ns_per_bond"]), rows[0]) if rows else None
+
+
+def section(ctx):
+    path = ctx.data / "bench" / "pdmls_bench.json"
+    doc = json.loads(path.read_text())
+    c = doc["context"]
+    runs = {b["name"]: b for b in doc["benchmarks"] if b.get("run_type") == "iteration"}
+    bigo = {b["name"]: b for b in doc["benchmarks"] if b.get("aggregate_name") == "BigO"}
+
+    rod = runs["BM_RodSolve/real_time"]
+    rod_s, rod_cpu = _seconds(rod), _seconds(rod, "cpu_time")
+    evaluations = rod["bond_evaluations"]
+    mls = runs["BM_MlsProbeHistory"]
+    ls = runs["BM_LsProbeHistory"]
+    plate_mls = runs["BM_ReconstructPlate/degree:2/real_time"]
+    f2d = runs["BM_Forces2D/points_y:50/threads:1/real_time"]
+    ns_2d = 1e9 / f2d["items_per_second"]
+    ns_2d_cpu = 1e9 * _seconds(f2d, "cpu_time") / f2d["bonds"]
+    lammps = _lammps_ns_per_bond(ctx)
+
+    def verdict(ratio):
+        return "met" if ratio >= 1.0 else "not met"
+
+    targets = [
+        ("rod PD solve at the paper's size (1003 points, 25000 Verlet steps)", "< 0.2 s",
+         f"{rod_s:.3f} s (CPU {rod_cpu:.3f} s); {evaluations:.3g} ordered bond evaluations "
+         f"({evaluations / 2:.3g} pairs), {1e9 * rod_s / evaluations:.2f} ns each",
+         0.2 / rod_s, "BM_RodSolve"),
+        ("one probe's MLS history fit (25001 steps) vs the paper's 1.136 s", ">= 1000x faster",
+         f"{1e6 * _seconds(mls):.1f} us (CPU {1e6 * _seconds(mls, 'cpu_time'):.1f} us): "
+         f"{PAPER_MLS_S / _seconds(mls):.3g}x faster", PAPER_MLS_S / _seconds(mls) / 1000.0, "BM_MlsProbeHistory"),
+        ("2D MLS, quadratic, on the plate lattice (search + shape functions)", ">= 1e6 queries/s",
+         f"{plate_mls['items_per_second']:.3g} queries/s (CPU {80000 / _seconds(plate_mls, 'cpu_time'):.3g}/s)",
+         plate_mls["items_per_second"] / 1e6, "BM_ReconstructPlate/degree:2"),
+        ("2D force evaluation (plate, 100 x 50, 134636 bonds, one thread)", "<= 1 ns per bond",
+         f"{ns_2d:.2f} ns per ordered bond (CPU {ns_2d_cpu:.2f} ns)", 1.0 / ns_2d, "BM_Forces2D/points_y:50"),
+    ]
+    rows = [(t, goal, measured, f"{ratio:.3g}", verdict(ratio), f"`{name}`") for t, goal, measured, ratio, name in targets]
+    rows.append(("the paper's LS for one point (25001 steps) vs its 1.109 s", "(no target)",
+                 f"{1e6 * _seconds(ls):.1f} us: {PAPER_LS_S / _seconds(ls):.3g}x faster", "", "", "`BM_LsProbeHistory`"))
+    if lammps:
+        ns, row = lammps
+        rows.append(("LAMMPS peri/pmb per ordered bond (lammps_compare, 3D bar, its own run)", "for scale",
+                     f"{ns:.2f} ns (pdmls 2D above: {ns_2d:.2f} ns; ratio {ns / ns_2d:.3g})", "", "",
+                     "`reports/data/lammps_compare/timing.csv`"))
+    else:
+        rows.append(("LAMMPS peri/pmb per ordered bond", "for scale",
+                     f"13-15 ns quoted by issue 7 (not measured in this run): {13 / ns_2d:.3g}-{15 / ns_2d:.3g}x "
+                     "pdmls's 2D cost", "", "", "issue 7"))
+
+    speedups = []
+    for one, two, label in (
+            ("BM_Forces1D/points:100000/threads:1/real_time", "BM_Forces1D_2threads/points:100000/threads:2/real_time",
+             "1D forces, 100000 points"),
+            ("BM_Forces1D/points:1000000/threads:1/real_time", "BM_Forces1D_2threads/points:1000000/threads:2/real_time",
+             "1D forces, 1000000 points"),
+            ("BM_Forces2D/points_y:50/threads:1/real_time", "BM_Forces2D_2threads/points_y:50/threads:2/real_time",
+             "2D forces, 100 x 50 (the paper's plate)"),
+            ("BM_Forces2D/points_y:200/threads:1/real_time", "BM_Forces2D_2threads/points_y:200/threads:2/real_time",
+             "2D forces, 400 x 200"),
+            ("BM_AdrStep/threads:1/real_time", "BM_AdrStep/threads:2/real_time", "ADR step, 100 x 50")):
+        if one in runs and two in runs:
+            t1, t2 = _seconds(runs[one]), _seconds(runs[two])
+            speedups.append((label, f"{1e3 * t1:.3g} ms", f"{1e3 * t2:.3g} ms", f"{t1 / t2:.2f}"))
+
+    growth = []
+    for fam, label in (("BM_Forces1D/real_time", "1D forces"), ("BM_Forces2D/real_time", "2D forces")):
+        if fam + "_BigO" in bigo:
+            b = bigo[fam + "_BigO"]
+            growth.append((label, f"O({b['big_o']}) in ordered bonds", f"{b['real_coefficient']:.3g} ns per bond",
+                           f"{b['cpu_coefficient']:.3g} ns"))
+
+    table = []
+    for name, b in runs.items():
+        counters = ", ".join(f"{k} = {b[k]:.4g}" for k in ("bonds", "bond_evaluations", "rms_err", "not_ok",
+                                                            "not_ok_fraction") if k in b)
+        table.append((f"`{name}`", f"{b['real_time']:.4g} {b['time_unit']}", f"{b['cpu_time']:.4g} {b['time_unit']}",
+                      b["iterations"], f"{b['items_per_second']:.4g}" if "items_per_second" in b else "", counters))
+
+    load = ", ".join(f"{x:.2f}" for x in c.get("load_avg", []))
+    return f"""## Benchmarks (Google Benchmark, issue 7)
+
+Command: `make bench` = `OMP_WAIT_POLICY=passive build/bin/pdmls_bench --benchmark_min_time=0.2
+--benchmark_out_format=json --benchmark_out=reports/data/bench/pdmls_bench.json` (suites: `bench/*.cpp`).
+This run: {c.get('date', '?')}, git {c.get('git', '?')}, {c.get('num_cpus', '?')} CPUs at {c.get('mhz_per_cpu', '?')} MHz,
+**load average {load}** (1, 5, 15 min: other jobs shared the cores, so wall times are upper bounds; the
+CPU time of the benchmark thread is given next to them), OpenMP wait policy {c.get('omp_wait_policy', '?')}.
+Google Benchmark itself is Debian's build ({c.get('library_build_type', '?')}: it only affects the timing
+loop, not the code timed). Ratios are measured / target so that >= 1 means the target is met, all from
+this one run; a target's "single core" is one OpenMP thread.
+
+### Targets
+
+{ctx.markdown_table(["target", "goal", "measured", "ratio", "verdict", "benchmark"], rows)}
+
+The force loop (`lib/src/pd/body.cpp`) is being rewritten as a SIMD point-block kernel on the `lammps`
+branch; these numbers are main's current kernel and are re-measured when that lands.
+
+### Two OpenMP threads
+
+The force loop's result is bitwise the same on 1 and 2 threads (`tests/unit/pd/test_body_threads.cpp`).
+Speedup = wall time on 1 thread / on 2 threads, from the same run (under the load above it cannot exceed
+what the other jobs leave free of the 2 cores).
+
+{ctx.markdown_table(["work", "1 thread", "2 threads", "speedup"], speedups)}
+
+### Growth with problem size (one thread)
+
+Google Benchmark's least-squares fit of time against the number of ordered bonds over the size sweeps
+(1D: 1e3 to 1e6 points; 2D: 50 x 25 to 400 x 200); the coefficient is the cost per bond.
+
+{ctx.markdown_table(["force loop", "fitted growth", "coefficient (wall)", "coefficient (CPU)"], growth)}
+
+### Every benchmark
+
+{ctx.markdown_table(["benchmark", "wall", "CPU", "iterations", "items/s", "counters"], table)}
+
+items/s: ordered bonds per second (`Forces*`, `RodSolve`), steps per second (`VerletStep`, `AdrStep`,
+`*ProbeHistory`), queries per second (MLS and LS); `rms_err` of `ReconstructPlate` is against the smooth
+field sin(3x) cos(5y) + xy over the queries whose fit is ok (`not_ok` others)."""
