@@ -1,0 +1,16 @@
+# runtime: error against run time for the rod, the plate and MLS fitting (issue 7), with the
+# Pareto fronts and the fitted convergence orders.
+STUDIES  += runtime
+RT_DATA  := reports/data/runtime
+RT_CSV   := $(addprefix $(RT_DATA)/,rod.csv plate.csv fit.csv orders.csv)
+RT_FIGS  := $(addprefix reports/figures/runtime_,rod.png plate.png fit.png)
+FIGURES  += $(RT_FIGS)
+
+$(RT_CSV) &: $(BIN)/runtime studies/runtime/runtime.toml
+	$(BIN)/runtime --config studies/runtime/runtime.toml --out $(RT_DATA)
+
+reports/figures/runtime_%.png: reports/runtime/%.gp reports/runtime/pareto.gp reports/common.gp $(RT_CSV)
+	@mkdir -p reports/figures
+	gnuplot -e "data='$(RT_DATA)'; out='$@'" $<
+
+runtime-figures: $(RT_FIGS)

@@ -1,0 +1,22 @@
+# Error against run time for the rod (runtime study): the size sweep (points 125..8000, dx = 1 m /
+# points, dt = 0.66 dt_crit) and the dt sweep (1000 points), by velocity Verlet and semi-implicit
+# Euler; the Pareto front of all runs in grey. Usage: gnuplot -e "data='...'; out='...'" rod.gp
+load "reports/common.gp"
+set output out
+f = data."/rod.csv"
+xcol = "cpu_s"; ycol = "rms_err_m"
+load "reports/runtime/pareto.gp"
+pick(sweep, integrator) = (strcol("sweep") eq sweep && strcol("integrator") eq integrator)
+set title "Rod (Sec. 4.1), one thread: RMS error over nodes and time against Eq. 30 vs wall time of the PD solve"
+set logscale xy
+set format x "10^{%L}"
+set format y "10^{%L}"
+set xlabel "run time of the integration (CPU time of its one thread) [s]"
+set ylabel "RMS error [m]"
+set key top right
+plot $front using 1:2 smooth unique @front_style, \
+     f using (pick("points", "velocity-verlet") ? column("cpu_s") : NaN):"rms_err_m" with linespoints ls 3 pt 7 title "velocity Verlet, points 125..8000 (dt = 0.66 dt_{crit})", \
+     f using (pick("points", "semi-implicit-euler") ? column("cpu_s") : NaN):"rms_err_m" with linespoints ls 2 pt 5 title "semi-implicit Euler, points 125..8000", \
+     f using (pick("dt", "velocity-verlet") ? column("cpu_s") : NaN):"rms_err_m" with linespoints ls 3 dt 2 pt 6 title "velocity Verlet, 1000 points, dt = 0.95..0.05 dt_{crit}", \
+     f using (pick("dt", "semi-implicit-euler") ? column("cpu_s") : NaN):"rms_err_m" with linespoints ls 2 dt 2 pt 4 title "semi-implicit Euler, 1000 points, dt = 0.95..0.05 dt_{crit}", \
+     f using (pick("points", "velocity-verlet") ? column("cpu_s") : NaN):"rms_err_m":(sprintf("%d", column("points"))) with labels offset 0,-1 font ",9" notitle
