@@ -346,7 +346,7 @@ void FitTool<Dim>::output_results(Provenance provenance) const {
     write_file_atomically(p_.out, text);
   auto& log = p_.out == "-" ? std::cerr : std::cout;
   log << fmt::format("pdmls-fit: {} nodes x {} fields x {} timesteps ({} node set{}) from {}; {} queries; {}: {} of {} "
-                     "rows ok; fit {:.3f} s, write {:.3f} s -> {}\n",
+                     "rows ok; fit {:.6f} s, write {:.3f} s -> {}\n",
                      frames_.front().nodes.size(), nf, frames_.size(), groups_.size(), groups_.size() == 1 ? "" : "s",
                      p_.input, queries_.size(), support, ok, rows, fit_s_, wall_seconds() - start,
                      p_.out == "-" ? "stdout" : p_.out);
