@@ -4,6 +4,7 @@
 #   make test         build, then run the unit tests (ctest) and the checks (pytest)
 #   make all-figures  build, run every study, draw every figure, regenerate reports/REPORT.md
 #   make <study>      one study and its figures (e.g. make rod_vibration)
+#   make bench        the Google Benchmark suites (JSON under reports/data/bench/)
 #   make clean        remove build/ and the generated data under reports/data/
 
 BUILD ?= build
@@ -12,6 +13,10 @@ JOBS  ?= 2
 PY    := /usr/bin/python3
 SUDO  := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
+# OpenMP threads sleep at barriers instead of spinning: on cores shared with other jobs a spinning
+# thread takes the time its partner needs (plate_tension's 3000 ADR steps: 26 s instead of 2 s).
+export OMP_WAIT_POLICY ?= passive
+
 # One list of every Debian package the build, the tests and the figures need.
 DEB_PACKAGES := cmake make g++ git pkg-config libeigen3-dev libsundials-dev libcli11-dev \
   libnanoflann-dev libfmt-dev libgtest-dev libbenchmark-dev gnuplot-nox lammps openmpi-bin \
@@ -19,6 +24,7 @@ DEB_PACKAGES := cmake make g++ git pkg-config libeigen3-dev libsundials-dev libc
 
 FIGURES :=
 STUDIES :=
+REPORT_DATA :=  # data the report reads that no figure depends on (benchmark JSON, peer comparisons)
 include $(sort $(wildcard mk/*.mk))
 
 .PHONY: deps build test all-figures figures clean $(STUDIES) $(addsuffix -figures,$(STUDIES))
@@ -43,16 +49,26 @@ test: build
 
 # Build first, then a second make pass in which the binaries are plain files: a CSV is
 # rebuilt only when its binary (or scene file) is newer, a figure only when its script or CSVs are.
+# Its wall time (after the build) goes to reports/data/all_figures_seconds.txt with how many of the
+# data files it remade, and, for a run that remade all of them, to all_figures_full_seconds.txt;
+# the report is then written once more so that it shows this run's time.
+TIMING := reports/data/all_figures_seconds.txt
 all-figures: build
-	@start=$$(date +%s); $(MAKE) --no-print-directory figures; \
-	echo "all-figures: $$(( $$(date +%s) - start )) s after the build"
+	@mkdir -p reports/data && touch $(BUILD)/all_figures.start && start=$$(date +%s%N) && \
+	$(MAKE) --no-print-directory figures && \
+	ms=$$(( ($$(date +%s%N) - start) / 1000000 )) && \
+	total=$$(find reports/data -name '*.csv' -o -name '*.json' | wc -l) && \
+	remade=$$(find reports/data \( -name '*.csv' -o -name '*.json' \) -newer $(BUILD)/all_figures.start | wc -l) && \
+	echo "seconds=$$((ms / 1000)).$$(printf %03d $$((ms % 1000))) remade=$$remade total=$$total date=$$(date -u +%FT%TZ) load=$$(cut -d' ' -f1-3 /proc/loadavg | tr ' ' /) git=$$(git describe --always --dirty)" > $(TIMING) && \
+	if [ "$$remade" = "$$total" ]; then cp $(TIMING) reports/data/all_figures_full_seconds.txt; fi && \
+	cat $(TIMING) && $(PY) reports/make_report.py --out reports/REPORT.md
 
-figures: $(FIGURES) reports/REPORT.md
+figures: $(FIGURES) $(REPORT_DATA) reports/REPORT.md
 
 $(STUDIES): build
 	$(MAKE) --no-print-directory $@-figures
 
-reports/REPORT.md: reports/make_report.py $(FIGURES) $(wildcard reports/*/report_section.py)
+reports/REPORT.md: reports/make_report.py $(FIGURES) $(REPORT_DATA) $(wildcard reports/*/report_section.py)
 	$(PY) reports/make_report.py --out $@
 
 clean:

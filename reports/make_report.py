@@ -2,8 +2,9 @@
 """Regenerates reports/REPORT.md from the CSVs under reports/data/ and the figures.
 
 Each part of the project contributes one section: reports/<part>/report_section.py with a
-function `section(ctx) -> str` (markdown). This script only orders and frames them, and
-records the toolchain versions. Run by `make all-figures`:
+function `section(ctx) -> str` (markdown). This script orders and frames them: the paper's
+figures next to ours, every claims.csv in one table, the sections, the wall time of
+`make all-figures` and the toolchain versions. Run by `make all-figures`:
     /usr/bin/python3 reports/make_report.py --out reports/REPORT.md
 """
 import argparse
@@ -17,6 +18,34 @@ import subprocess
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 REPORTS = ROOT / "reports"
 DATA = REPORTS / "data"
+
+# The paper's figures (not available as images: what each shows, from the paper's text) and ours.
+PAPER_FIGURES = [
+    ("1", "Interaction of material points: a point bonds to every point within its horizon (schematic).", [],
+     "a schematic; the families are `Body`'s CSR bonds (lib/include/pdmls/pd/body.hpp)"),
+    ("2", "Discretisation: the body as uniformly distributed particles at the element centres, which carry the "
+     "physical properties and the loads (schematic).", [], "a schematic; lattices: lib/include/pdmls/geometry/lattice.hpp"),
+    ("3", "The rod (member) discretised: 1 m long, fixed at the left end, released from an initial tensile strain "
+     "into longitudinal vibration (schematic).", [], "a schematic; the scene: lib/include/pdmls/scenes/rod.hpp"),
+    ("4(a)", "LS fit of the PD displacement at x = 0.4997 against the theoretical solution (Eq. 30) over time.",
+     ["rod_vibration_fig4a.png"], "rod vibration"),
+    ("4(b)", "The same with MLS.", ["rod_vibration_fig4b.png"], "rod vibration"),
+    ("5", "LS, MLS and an ANSYS transient FEM analysis against the theory at x = 0.4991: all close to it.",
+     ["rod_vibration_fig5.png", "error_budget_fig5_fem.png"], "rod vibration; error budget (the FEM curve)"),
+    ("6", "The plate discretised, the applied tension entered as body forces on a boundary layer at both ends.",
+     ["plate_tension_fig6.png"], "plate tension"),
+    ("7", "MLS fit of the displacements at the point (0.253, 0.123) against Eq. 31.", ["plate_tension_fig7.png"],
+     "plate tension"),
+    ("8(a-c)", "MLS fits of y = ((x^2 - 1)^3 + 0.5) sin(2x) with the 'power index' (exponential) weight, alpha = "
+     "0.5, 0.4, 0.2: a large alpha fluctuates near the data's ends.",
+     ["weight_function_fig8a.png", "weight_function_fig8b.png", "weight_function_fig8c.png"], "weight function"),
+    ("9(a-b)", "The same with the cubic and the quartic spline weights: both close to the data, the cubic slightly "
+     "better.", ["weight_function_fig9a.png", "weight_function_fig9b.png"], "weight function"),
+    ("10(a-c)", "The same with supports of 0.5, 1 and 1.5 times the horizon (the caption of (c) repeats 0.5; the "
+     "text says 1.5): larger supports deviate where the data change fast.",
+     ["influence_radius_fig10a.png", "influence_radius_fig10b.png", "influence_radius_fig10c.png"],
+     "influence radius"),
+]
 
 # Section order of the report; a part without reports/<part>/report_section.py is skipped.
 ORDER = ["rod_vibration", "plate_tension", "weight_function", "influence_radius", "error_budget",
@@ -98,6 +127,49 @@ def toolchain():
     return Context.markdown_table(["component", "version"], rows)
 
 
+def paper_figures():
+    """The paper's figures, described, next to ours (thumbnails; the full figures are in the sections)."""
+    rows = []
+    for number, shows, ours, where in PAPER_FIGURES:
+        present = [f for f in ours if (REPORTS / "figures" / f).exists()]
+        thumbs = " ".join(f'<a href="figures/{f}"><img src="figures/{f}" width="240" alt="{f}"></a>' for f in present)
+        rows.append((f"Fig. {number}", shows, thumbs or "-", where))
+    return Context.markdown_table(["paper", "what the paper shows (from its text)", "ours", "section"], rows)
+
+
+def claims():
+    """Every claims.csv under reports/data (the paper's claims, checked): id, verdicts, where."""
+    rows = []
+    for path in sorted(DATA.glob("*/claims.csv")):
+        noisy = path.parent / "noise" / "claims.csv"
+        noise = {r["id"]: r["verdict"] for r in Context.table(noisy)} if noisy.exists() else {}
+        for r in Context.table(path):
+            rows.append((path.parent.name, r["id"], r.get("source", ""), r["claim"], f"**{r['verdict']}**",
+                         noise.get(r["id"], "")))
+    if not rows:
+        return "No claims were checked in this run."
+    return Context.markdown_table(["study", "id", "source", "claim", "verdict", "verdict with noise"], rows)
+
+
+def timing():
+    """The wall time of make all-figures, from the files its recipe writes."""
+    def read(name):
+        path = DATA / name
+        if not path.exists():
+            return None
+        return dict(item.split("=", 1) for item in path.read_text().split())
+    last, full = read("all_figures_seconds.txt"), read("all_figures_full_seconds.txt")
+    lines = []
+    if full:
+        lines.append(f"- Last full run (every data file remade, {full['total']} files): **{float(full['seconds']):.0f} s** "
+                     f"after the build (target: under 300 s on 2 cores), {full['date']}, git {full['git']}, load "
+                     f"average {full['load'].replace('/', ', ')} at its end.")
+    if last and last != full:
+        lines.append(f"- Last run: {float(last['seconds']):.0f} s, remaking {last['remade']} of {last['total']} data "
+                     f"files (the others were up to date), {last['date']}.")
+    return "\n".join(lines) or "No timed `make all-figures` run yet (reports/data/all_figures_seconds.txt)."
+
+
 def load_section(part):
     path = REPORTS / part / "report_section.py"
     if not path.exists():
@@ -120,11 +192,21 @@ def main():
         f"Generated {datetime.date.today().isoformat()}.",
         "",
     ]
+    parts += ["## The paper's figures and ours", "",
+              "The paper's figures are not available as images; each row says what it shows (from the paper's "
+              "text) next to our figure(s), made by the command of the named section.", "", paper_figures(), "",
+              "## The paper's claims, checked", "",
+              "Each claim as one testable sentence, with its verdict on exact data and with 1% noise; the "
+              "evidence (the numbers that decide it) is in the study's section.", "", claims(), ""]
     for part in ORDER:
         module = load_section(part)
         if module is not None:
             parts += [module.section(Context()).rstrip(), ""]
-    parts += ["## Toolchain", "", toolchain(), ""]
+    parts += ["## Reproduction time", "",
+              "`make all-figures` (after `make build`) writes its wall time to "
+              "`reports/data/all_figures_seconds.txt` and, when it remade every data file, to "
+              "`all_figures_full_seconds.txt`; it then writes this report once more so that the time shown is its own.",
+              "", timing(), "", "## Toolchain", "", toolchain(), ""]
     text = "\n".join(parts)
     pathlib.Path(args.out).write_text(text)
     print(f"wrote {args.out}")
