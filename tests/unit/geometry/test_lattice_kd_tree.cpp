@@ -1,8 +1,11 @@
+#include <limits>
 #include <random>
+#include <type_traits>
 
 #include <gtest/gtest.h>
 
 #include "pdmls/core/error.hpp"
+#include "pdmls/geometry/cell_list.hpp"
 #include "pdmls/geometry/kd_tree.hpp"
 #include "pdmls/geometry/lattice.hpp"
 
@@ -38,29 +41,47 @@ TEST(Lattice, RejectsNonPositiveSpacingAndCounts) {
 }
 
 template <int Dim>
-void expect_same_as_brute_force(unsigned seed) {
+std::vector<int> brute_force(const Points<Dim>& points, const Vec<Dim>& x, double r) {
+  std::vector<int> found;
+  for (int j = 0; j < static_cast<int>(points.size()); ++j)
+    if ((points[j] - x).squaredNorm() <= r * r) found.push_back(j);
+  return found;
+}
+
+// 800 random points in the unit box; queries on nodes (the inclusive boundary) and, with
+// `between`, also between them and outside the box, radii 0.02..0.27 and exactly 0.1.
+template <int Dim, class Search>
+void expect_same_as_brute_force(unsigned seed, bool between) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   Points<Dim> points(800);
   for (auto& p : points)
     for (int d = 0; d < Dim; ++d) p[d] = unit(rng);
-  const KdTree<Dim> tree(points);
+  const Search search = [&] {
+    if constexpr (std::is_same_v<Search, CellList<Dim>>) return Search(points, 0.1);
+    else return Search(points);
+  }();
   std::vector<int> found;
-  for (int q = 0; q < 50; ++q) {
-    const Vec<Dim> x = points[q * 7];  // queries on nodes exercise the inclusive boundary
-    const double r = 0.05 + 0.2 * unit(rng);
-    tree.within(x, r, found);
-    std::vector<int> brute;
-    for (int j = 0; j < static_cast<int>(points.size()); ++j)
-      if ((points[j] - x).squaredNorm() <= r * r) brute.push_back(j);
-    ASSERT_EQ(found, brute) << "seed " << seed << " query " << q;
+  for (int q = 0; q < 150; ++q) {
+    Vec<Dim> x = points[static_cast<std::size_t>(q * 5)];
+    if (between && q % 3 == 1)
+      for (int d = 0; d < Dim; ++d) x[d] = -0.2 + 1.4 * unit(rng);
+    const double r = q % 3 == 2 ? 0.1 : 0.02 + 0.25 * unit(rng);
+    search.within(x, r, found);
+    ASSERT_EQ(found, brute_force<Dim>(points, x, r)) << "seed " << seed << " query " << q;
   }
 }
 
 TEST(KdTree, RadiusSearchEqualsBruteForceIn1D2D3D) {
-  expect_same_as_brute_force<1>(11U);
-  expect_same_as_brute_force<2>(12U);
-  expect_same_as_brute_force<3>(13U);
+  expect_same_as_brute_force<1, KdTree<1>>(11U, false);
+  expect_same_as_brute_force<2, KdTree<2>>(12U, false);
+  expect_same_as_brute_force<3, KdTree<3>>(13U, false);
+}
+
+TEST(CellList, RadiusSearchEqualsBruteForceIn1D2D3D) {
+  expect_same_as_brute_force<1, CellList<1>>(21U, true);
+  expect_same_as_brute_force<2, CellList<2>>(22U, true);
+  expect_same_as_brute_force<3, CellList<3>>(23U, true);
 }
 
 TEST(KdTree, RadiusIsInclusiveOnALattice) {
@@ -70,6 +91,46 @@ TEST(KdTree, RadiusIsInclusiveOnALattice) {
   std::vector<int> found;
   tree.within(points[4], 0.5, found);
   EXPECT_EQ(found, (std::vector<int>{2, 3, 4, 5, 6}));
+}
+
+TEST(CellList, RadiusIsInclusiveOnALattice) {
+  // Lattice distances hit the radius exactly, and cell boundaries fall on nodes.
+  const auto points = lattice_points<2>(Vec<2>(-1.0, 0.5), 0.25, {9, 7});
+  const CellList<2> cells(points, 0.5);
+  std::vector<int> found;
+  for (const auto& x : points) {
+    cells.within(x, 0.5, found);
+    ASSERT_EQ(found, brute_force<2>(points, x, 0.5));
+  }
+  cells.within(points[4], 0.5, found);
+  EXPECT_EQ(found, (std::vector<int>{2, 3, 4, 5, 6, 12, 13, 14, 22}));
+}
+
+TEST(CellList, DistantClustersCoarsenTheGridAndStayExact) {
+  // Two clusters 1e6 cell sizes apart: a grid of cells of the side asked for would need 1e12
+  // cells in 2D, so the side grows; the sets found do not change.
+  Points<2> points = lattice_points<2>(Vec<2>(0.0, 0.0), 0.01, {20, 20});
+  for (const auto& p : lattice_points<2>(Vec<2>(1e4, 1e4), 0.01, {20, 20})) points.push_back(p);
+  const CellList<2> cells(points, 0.01);
+  EXPECT_GT(cells.cell_size(), 0.01);
+  std::vector<int> found;
+  for (const std::size_t i : {0UL, 210UL, 399UL, 400UL, 615UL, 799UL}) {
+    cells.within(points[i], 0.03, found);
+    EXPECT_EQ(found, brute_force<2>(points, points[i], 0.03)) << "point " << i;
+  }
+}
+
+TEST(CellList, NonFiniteQueryFindsNothingAndBadInputThrows) {
+  const auto points = lattice_points<1>(Vec<1>(0.0), 0.1, {11});
+  const CellList<1> cells(points, 0.3);
+  std::vector<int> found{1, 2};
+  cells.within(Vec<1>(std::numeric_limits<double>::quiet_NaN()), 0.3, found);
+  EXPECT_TRUE(found.empty());
+  EXPECT_THROW(cells.within(Vec<1>(0.5), -1.0, found), Error);
+  EXPECT_THROW(cells.within(Vec<1>(0.5), std::numeric_limits<double>::infinity(), found), Error);
+  EXPECT_THROW(CellList<1>(Points<1>{}, 1.0), Error);
+  EXPECT_THROW(CellList<1>(points, 0.0), Error);
+  EXPECT_THROW(CellList<1>(Points<1>{Vec<1>(std::numeric_limits<double>::infinity())}, 1.0), Error);
 }
 
 }  // namespace
