@@ -16,7 +16,7 @@ pick(k, j) = (column("degree") == k && column("radius_factor") == radius[j] && s
 set multiplot layout 1,2 title "MLS (cubic spline) of a smooth field on the plate lattice, 80000 queries on one thread"
 set logscale xy
 set format y "10^{%L}"
-set key top left font ",9"
+set key bottom left font ",9"
 set xlabel "run time of Mls construction + reconstruction (CPU time, one thread) [s]"
 set ylabel "RMS error on the 400 x 200 grid"
 plot $front using 1:2 smooth unique @front_style, \

@@ -7,7 +7,7 @@ f = data."/rod.csv"
 xcol = "cpu_s"; ycol = "rms_err_m"
 load "reports/runtime/pareto.gp"
 pick(sweep, integrator) = (strcol("sweep") eq sweep && strcol("integrator") eq integrator)
-set title "Rod (Sec. 4.1), one thread: RMS error over nodes and time against Eq. 30 vs wall time of the PD solve"
+set title "Rod (Sec. 4.1), one thread: RMS error over nodes and time against Eq. 30 vs run time of the PD solve"
 set logscale xy
 set format x "10^{%L}"
 set format y "10^{%L}"
