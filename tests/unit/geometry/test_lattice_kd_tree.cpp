@@ -126,6 +126,8 @@ TEST(CellList, NonFiniteQueryFindsNothingAndBadInputThrows) {
   std::vector<int> found{1, 2};
   cells.within(Vec<1>(std::numeric_limits<double>::quiet_NaN()), 0.3, found);
   EXPECT_TRUE(found.empty());
+  cells.within(Vec<1>(-1e30), 2e30, found);  // far outside, with a ball reaching the grid
+  EXPECT_EQ(found.size(), 11U);
   EXPECT_THROW(cells.within(Vec<1>(0.5), -1.0, found), Error);
   EXPECT_THROW(cells.within(Vec<1>(0.5), std::numeric_limits<double>::infinity(), found), Error);
   EXPECT_THROW(CellList<1>(Points<1>{}, 1.0), Error);

@@ -91,8 +91,8 @@ class CellList {
       const double first = std::floor((q[d] - margin - origin_[d]) / cell_);
       const double last = std::floor((q[d] + margin - origin_[d]) / cell_);
       if (last < 0.0 || first >= cells_[d]) return;  // the ball misses the grid
-      lo[d] = std::max(0, static_cast<int>(first));
-      hi[d] = std::min(cells_[d] - 1, static_cast<int>(last));
+      lo[d] = static_cast<int>(std::max(first, 0.0));  // clamped before the cast: no overflow
+      hi[d] = static_cast<int>(std::min(last, cells_[d] - 1.0));
     }
     const double r2 = r * r;
     // Along axis 0 the cells of one row are consecutive: one contiguous run of points per row.
