@@ -40,14 +40,22 @@ def section(ctx):
     findings = []
     for case in CASES:
         mine = by[(case, "pdmls MLS")]
-        others = [r for r in rows if r["case"] == case and r["method"] != "pdmls MLS"]
-        best = min(rows_of := [r for r in rows if r["case"] == case], key=err)
-        faster = [r["method"] for r in others if speed(r) > speed(mine)]
-        better = [r["method"] for r in others if err(r) < err(mine)]
-        findings.append(
-            f"- {case}: the smallest RMS error is {best['method']}'s ({ctx.num(best['rms_err'])}); pdmls's MLS "
-            f"({ctx.num(mine['rms_err'])}) is beaten on accuracy by {', '.join(better) or 'none'} and on speed by "
-            f"{', '.join(faster) or 'none'} (of {len(rows_of) - 1} scipy methods).")
+        case_rows = [r for r in rows if r["case"] == case]
+        others = [r for r in case_rows if r is not mine]
+        faster = ", ".join(r["method"] for r in others if speed(r) > speed(mine)) or "none"
+        spread = max(err(r) for r in case_rows) / min(err(r) for r in case_rows) - 1.0
+        if spread < 0.02:  # every fit carries the same error: the data's own (the PD model's)
+            recon = [r for r in case_rows if r["recon_rms_err"]]
+            accuracy = (f"every method's RMS error is within {100 * spread:.1f}% of the others' (the PD model's error); "
+                        + ("on the exact nodal values the smallest error is " +
+                           min(recon, key=lambda r: float(r["recon_rms_err"]))["method"] + "'s ("
+                           + ctx.num(min(float(r["recon_rms_err"]) for r in recon)) + "; pdmls "
+                           + ctx.num(mine["recon_rms_err"]) + ")" if recon else "no exact-value run for this case"))
+        else:
+            best = min(case_rows, key=err)
+            accuracy = (f"the smallest RMS error is {best['method']}'s ({ctx.num(best['rms_err'])}; pdmls "
+                        f"{ctx.num(mine['rms_err'])})")
+        findings.append(f"- {case}: {accuracy}; faster than pdmls: {faster}.")
     return f"""## pdmls's MLS next to scipy (issue 7)
 
 Command: `make compare_scipy` = `/usr/bin/python3 bench/compare_scipy.py` (data:
