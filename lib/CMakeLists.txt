@@ -12,3 +12,5 @@ add_library(pdmls STATIC ${PDMLS_SOURCES} ${PDMLS_VERSION_CPP})
 add_dependencies(pdmls pdmls_git_version)
 target_include_directories(pdmls PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pdmls PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nanoflann::nanoflann fmt::fmt CLI11::CLI11)
+# sqrt without errno: lets the force kernel's square roots vectorise; IEEE results are unchanged.
+target_compile_options(pdmls PRIVATE -fno-math-errno)

@@ -19,6 +19,58 @@ Vec<Dim> point_dofs(const Dofs& u, int i) {
   return u.template segment<Dim>(static_cast<Eigen::Index>(Dim) * i);
 }
 
+template <int Dim>
+using Components = std::array<double, Dim>;
+
+// |v|, summed in axis order ((x^2 + y^2) + z^2, as LAMMPS does): the one norm of bonds and
+// deformed bonds everywhere in this file, so the kernel's recomputed |xi| is length_ bit for bit.
+template <int Dim>
+inline double norm_of(const Components<Dim>& v) {
+  if constexpr (Dim == 1) {
+    return std::abs(v[0]);  // = sqrt(v^2) exactly in IEEE arithmetic
+  } else {
+    double s = v[0] * v[0];
+    for (int d = 1; d < Dim; ++d) s += v[d] * v[d];
+    return std::sqrt(s);
+  }
+}
+
+template <int Dim>
+Components<Dim> components(const Vec<Dim>& v) {
+  Components<Dim> c;
+  for (int d = 0; d < Dim; ++d) c[d] = v[d];
+  return c;
+}
+
+// Force density on i from one pair: the bond k (1 - L/r) y (if intact) plus, with Contact, the
+// contact spring kc (1 - d/r) y when r < d (d = min(0.9 L, contact_cap)); xi is the reference bond,
+// eta the relative displacement, y = xi + eta. In 1D the bond term is k (y - L sign y): no root,
+// no division. The one formula of both kernels (blocks and single points).
+template <int Dim, bool Contact>
+[[gnu::always_inline]] inline Components<Dim> pair_force(const Components<Dim>& xi, const Components<Dim>& eta,
+                                                         double k, bool intact, double kc, double contact_cap) {
+  Components<Dim> y, force;
+  for (int d = 0; d < Dim; ++d) y[d] = xi[d] + eta[d];
+  const double len = norm_of<Dim>(xi);
+  if constexpr (Dim == 1) {
+    double t = intact ? k * (y[0] - std::copysign(len, y[0])) : 0.0;
+    if constexpr (Contact) {
+      const double reach = std::min(0.9 * len, contact_cap);
+      if (std::abs(y[0]) < reach) t += kc * (y[0] - std::copysign(reach, y[0]));
+    }
+    force[0] = t;
+  } else {
+    const double r = norm_of<Dim>(y);
+    double c = intact ? k * (1.0 - len / r) : 0.0;
+    if constexpr (Contact) {
+      const double reach = std::min(0.9 * len, contact_cap);
+      if (r < reach) c += kc * (1.0 - reach / r);
+    }
+    for (int d = 0; d < Dim; ++d) force[d] = c * y[d];
+  }
+  return force;
+}
+
 }  // namespace
 
 template <int Dim>
@@ -50,7 +102,7 @@ Body<Dim>::Body(const BodySetup<Dim>& s)
     tree.within(points_[i], horizon_, found);
     for (int j : found) {
       if (j == static_cast<int>(i)) continue;
-      const double len = (points_[j] - points_[i]).norm();
+      const double len = norm_of<Dim>(components<Dim>(points_[j] - points_[i]));
       require(len > 0.0, "Body: points {} and {} coincide", i, j);
       neighbour_.push_back(j);
       length_.push_back(len);
@@ -76,6 +128,58 @@ Body<Dim>::Body(const BodySetup<Dim>& s)
   }
   body_force_ = Dofs::Zero(dofs());
   if (critical_stretch_) intact_.assign(neighbour_.size(), 1);
+  if (s.contact) contact_factor_ = 15.0 * micromodulus_ / horizon_;
+  build_blocks();
+}
+
+// Runs of consecutive points whose families have the same index pattern (point i + 1's bond t
+// reaches neighbour(i's bond t) + 1) become blocks of kLanes points; a run's last block is
+// shifted back to end with the run (its first lanes recompute points of the previous block and
+// are not written). Shorter runs, and the points the patterns break at, are single points.
+template <int Dim>
+void Body<Dim>::build_blocks() {
+  const int n = size();
+  coords_.resize(static_cast<std::size_t>(Dim) * n);
+  for (int d = 0; d < Dim; ++d)
+    for (int i = 0; i < n; ++i) coords_[static_cast<std::size_t>(d) * n + i] = points_[i][d];
+  auto same_pattern = [&](int i) {  // does point i continue point i - 1's pattern?
+    const std::int64_t m = offset_[i + 1] - offset_[i];
+    if (m != offset_[i] - offset_[i - 1]) return false;
+    for (std::int64_t t = 0; t < m; ++t)
+      if (neighbour_[offset_[i] + t] - i != neighbour_[offset_[i - 1] + t] - (i - 1)) return false;
+    return true;
+  };
+  block_bond_begin_.assign(1, 0);
+  for (int start = 0; start < n;) {
+    int end = start + 1;
+    while (end < n && same_pattern(end)) ++end;
+    const int run = end - start;
+    if (run < kLanes) {
+      for (int i = start; i < end; ++i) single_points_.push_back(i);
+    } else {
+      for (int first = start; first < end; first += kLanes) {
+        const int shifted = std::min(first, end - kLanes);
+        blocks_.push_back({shifted, first - shifted});
+        const std::int64_t m = offset_[shifted + 1] - offset_[shifted];
+        for (std::int64_t t = 0; t < m; ++t) {
+          block_offset_.push_back(neighbour_[offset_[shifted] + t] - shifted);
+          for (int l = 0; l < kLanes; ++l) block_stiffness_.push_back(stiffness_[offset_[shifted + l] + t]);
+        }
+        block_bond_begin_.push_back(static_cast<std::int64_t>(block_offset_.size()));
+      }
+    }
+    start = end;
+  }
+  if (critical_stretch_) copy_intact_to_blocks();
+}
+
+template <int Dim>
+void Body<Dim>::copy_intact_to_blocks() {
+  block_intact_.resize(block_stiffness_.size());
+  for (std::size_t q = 0; q < blocks_.size(); ++q)
+    for (std::int64_t t = block_bond_begin_[q]; t < block_bond_begin_[q + 1]; ++t)
+      for (int l = 0; l < kLanes; ++l)
+        block_intact_[kLanes * t + l] = intact_[offset_[blocks_[q].first + l] + (t - block_bond_begin_[q])];
 }
 
 template <int Dim>
@@ -112,37 +216,79 @@ void Body<Dim>::set_body_force(int i, const Vec<Dim>& b) {
   body_force_.template segment<Dim>(static_cast<Eigen::Index>(Dim) * i) = b;
 }
 
+// kLanes points at once: every lane does exactly point_forces()'s arithmetic for its point, so a
+// point's force does not depend on whether it sits in a block. The loads of a bond t are
+// contiguous over the lanes (points first + l reach neighbours first + l + offset).
 template <int Dim>
-template <bool Breakable>
+template <bool Breakable, bool Contact>
+void Body<Dim>::block_forces(std::size_t q, const double* u, double* f) const {
+  const int i0 = blocks_[q].first;
+  const std::size_t n = points_.size();
+  const double* __restrict vol = volumes_.data();
+  const double* __restrict x = coords_.data();
+  const double cap = 1.35 * spacing_;
+  double acc[Dim][kLanes] = {};
+  for (std::int64_t t = block_bond_begin_[q]; t < block_bond_begin_[q + 1]; ++t) {
+    const int j0 = i0 + block_offset_[t];
+    const double* __restrict k = block_stiffness_.data() + kLanes * t;
+    // GCC vectorises this lane loop only without `omp simd` (whose per-lane arrays defeat it);
+    // ivdep states that the lanes are independent.
+#pragma GCC ivdep
+    for (int l = 0; l < kLanes; ++l) {
+      Components<Dim> xi, eta;
+      for (int d = 0; d < Dim; ++d) {
+        xi[d] = x[d * n + j0 + l] - x[d * n + i0 + l];
+        eta[d] = u[Dim * (j0 + l) + d] - u[Dim * (i0 + l) + d];
+      }
+      bool intact = true;
+      if constexpr (Breakable) intact = block_intact_[kLanes * t + l] != 0;
+      const double kc = Contact ? contact_factor_ * vol[j0 + l] : 0.0;
+      const Components<Dim> fb = pair_force<Dim, Contact>(xi, eta, k[l], intact, kc, cap);
+      for (int d = 0; d < Dim; ++d) acc[d][l] += fb[d];
+    }
+  }
+  for (int l = blocks_[q].write_from; l < kLanes; ++l) {
+    const int i = i0 + l;
+    for (int d = 0; d < Dim; ++d) f[Dim * i + d] = is_fixed(i) ? 0.0 : acc[d][l] + body_force_[Dim * i + d];
+  }
+}
+
+template <int Dim>
+template <bool Breakable, bool Contact>
+void Body<Dim>::point_forces(int i, const double* u, double* f) const {
+  Components<Dim> acc{};
+  if (!is_fixed(i)) {
+    const double cap = 1.35 * spacing_;
+    for (std::int64_t b = offset_[i]; b < offset_[i + 1]; ++b) {
+      const int j = neighbour_[b];
+      Components<Dim> xi, eta;
+      for (int d = 0; d < Dim; ++d) {
+        xi[d] = points_[j][d] - points_[i][d];
+        eta[d] = u[Dim * j + d] - u[Dim * i + d];
+      }
+      const bool intact = !Breakable || intact_[b] != 0;
+      const double kc = Contact ? contact_factor_ * volumes_[j] : 0.0;
+      const Components<Dim> fb = pair_force<Dim, Contact>(xi, eta, stiffness_[b], intact, kc, cap);
+      for (int d = 0; d < Dim; ++d) acc[d] += fb[d];
+    }
+    for (int d = 0; d < Dim; ++d) acc[d] += body_force_[Dim * i + d];
+  }
+  for (int d = 0; d < Dim; ++d) f[Dim * i + d] = acc[d];
+}
+
+template <int Dim>
+template <bool Breakable, bool Contact>
 void Body<Dim>::forces_impl(const Dofs& u, Dofs& f) const {
-  const int n = size();
   const double* uu = u.data();
   double* ff = f.data();
-#pragma omp parallel for schedule(static) if (bond_count() > kParallelBonds)
-  for (int i = 0; i < n; ++i) {
-    Vec<Dim> fi = Vec<Dim>::Zero();
-    if (!is_fixed(i)) {
-      const Vec<Dim> xi_i = points_[i];
-      const Eigen::Map<const Vec<Dim>> ui(uu + Dim * i);
-      for (std::int64_t b = offset_[i]; b < offset_[i + 1]; ++b) {
-        if constexpr (Breakable) {
-          if (!intact_[b]) continue;
-        }
-        const int j = neighbour_[b];
-        const Eigen::Map<const Vec<Dim>> uj(uu + Dim * j);
-        // y = xi + eta, formed from the reference bond and the relative displacement
-        // separately: far more accurate than differencing current positions.
-        const Vec<Dim> y = (points_[j] - xi_i) + (uj - ui);
-        if constexpr (Dim == 1) {
-          // (1 - L/|y|) y = y - L sign(y): no square root, no division.
-          fi[0] += stiffness_[b] * (y[0] - std::copysign(length_[b], y[0]));
-        } else {
-          fi += (stiffness_[b] * (1.0 - length_[b] / y.norm())) * y;
-        }
-      }
-      fi += body_force_.template segment<Dim>(static_cast<Eigen::Index>(Dim) * i);
-    }
-    Eigen::Map<Vec<Dim>>(ff + Dim * i) = fi;
+  const auto blocks = static_cast<std::ptrdiff_t>(blocks_.size());
+  const auto singles = static_cast<std::ptrdiff_t>(single_points_.size());
+#pragma omp parallel if (bond_count() > kParallelBonds)
+  {
+#pragma omp for schedule(static) nowait
+    for (std::ptrdiff_t q = 0; q < blocks; ++q) block_forces<Breakable, Contact>(static_cast<std::size_t>(q), uu, ff);
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t s = 0; s < singles; ++s) point_forces<Breakable, Contact>(single_points_[s], uu, ff);
   }
 }
 
@@ -151,9 +297,9 @@ void Body<Dim>::forces(const Dofs& u, Dofs& f) const {
   require(u.size() == dofs(), "Body::forces: displacement has {} entries, the body {} DOFs", u.size(), dofs());
   f.resize(dofs());
   if (breakable())
-    forces_impl<true>(u, f);
+    has_contact() ? forces_impl<true, true>(u, f) : forces_impl<true, false>(u, f);
   else
-    forces_impl<false>(u, f);
+    has_contact() ? forces_impl<false, true>(u, f) : forces_impl<false, false>(u, f);
 }
 
 template <int Dim>
@@ -166,10 +312,14 @@ Eigen::VectorXd Body<Dim>::strain_energy_density(const Dofs& u) const {
     double wi = 0.0;
     const Vec<Dim> ui = point_dofs<Dim>(u, i);
     for (std::int64_t b = offset_[i]; b < offset_[i + 1]; ++b) {
-      if (!intact_.empty() && !intact_[b]) continue;
       const int j = neighbour_[b];
-      const Vec<Dim> y = (points_[j] - points_[i]) + (point_dofs<Dim>(u, j) - ui);
-      const double e = y.norm() - length_[b];
+      const double r = norm_of<Dim>(components<Dim>((points_[j] - points_[i]) + (point_dofs<Dim>(u, j) - ui)));
+      if (has_contact() && r < contact_distance(b)) {
+        const double overlap = r - contact_distance(b);
+        wi += contact_stiffness(b) * overlap * overlap;
+      }
+      if (!intact_.empty() && !intact_[b]) continue;
+      const double e = r - length_[b];
       wi += stiffness_[b] * e * e;
     }
     w[i] = 0.25 * wi;
@@ -208,7 +358,10 @@ double Body<Dim>::stable_time_step() const {
   for (int i = 0; i < size(); ++i) {
     if (is_fixed(i)) continue;
     double sum = 0.0;
-    for (std::int64_t b = offset_[i]; b < offset_[i + 1]; ++b) sum += stiffness_[b];
+    for (std::int64_t b = offset_[i]; b < offset_[i + 1]; ++b) {
+      sum += stiffness_[b];
+      if (0.9 * length_[b] <= 1.35 * spacing_) sum += contact_stiffness(b);  // touches at 10% compression
+    }
     dt = std::min(dt, std::sqrt(2.0 * density_ / sum));
   }
   return dt;
@@ -225,13 +378,14 @@ int Body<Dim>::break_bonds(const Dofs& u) {
     for (std::int64_t b = offset_[i]; b < offset_[i + 1]; ++b) {
       if (!intact_[b]) continue;
       const int j = neighbour_[b];
-      const Vec<Dim> y = (points_[j] - points_[i]) + (point_dofs<Dim>(u, j) - ui);
-      if ((y.norm() - length_[b]) / length_[b] > s0) {
+      const double r = norm_of<Dim>(components<Dim>((points_[j] - points_[i]) + (point_dofs<Dim>(u, j) - ui)));
+      if ((r - length_[b]) / length_[b] > s0) {
         intact_[b] = 0;
         ++broken;
       }
     }
   }
+  if (broken > 0) copy_intact_to_blocks();
   return broken;
 }
 
@@ -251,6 +405,29 @@ Eigen::VectorXd Body<Dim>::damage() const {
     d[i] = 1.0 - intact / all;
   }
   return d;
+}
+
+template <int Dim>
+long Body<Dim>::contacts_outside_families(const Dofs& u) const {
+  require(u.size() == dofs(), "Body::contacts_outside_families: displacement has {} entries, the body {} DOFs",
+          u.size(), dofs());
+  if (!has_contact()) return 0;
+  Points<Dim> x(points_);
+  for (int i = 0; i < size(); ++i) x[i] += point_dofs<Dim>(u, i);
+  const KdTree<Dim> tree(x);
+  const double cap = 1.35 * spacing_;  // no pair reaches farther
+  long count = 0;
+  std::vector<int> found;
+  for (int i = 0; i < size(); ++i) {
+    tree.within(x[i], cap, found);
+    const auto family_begin = neighbour_.begin() + offset_[i], family_end = neighbour_.begin() + offset_[i + 1];
+    for (int j : found) {
+      if (j <= i || std::binary_search(family_begin, family_end, j)) continue;  // families are ascending
+      const double reach = std::min(0.9 * norm_of<Dim>(components<Dim>(points_[j] - points_[i])), cap);
+      if (norm_of<Dim>(components<Dim>(x[j] - x[i])) < reach) ++count;
+    }
+  }
+  return count;
 }
 
 template class Body<1>;

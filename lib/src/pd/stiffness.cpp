@@ -17,12 +17,19 @@ Eigen::SparseMatrix<double> tangent_stiffness(const Body<Dim>& body, const Dofs&
     if (body.is_fixed(i)) continue;
     Block diagonal = Block::Zero();
     for (std::int64_t b = body.bond_begin(i); b < body.bond_begin(i + 1); ++b) {
-      if (!body.bond_intact(b)) continue;
       const int j = body.neighbour(b);
       const Vec<Dim> y = (x[j] - x[i]) + (u.template segment<Dim>(Dim * j) - u.template segment<Dim>(Dim * i));
-      const double r = y.norm(), ratio = body.bond_length(b) / r;
+      const double r = y.norm();
       const Vec<Dim> m = y / r;
-      const Block k = body.bond_stiffness(b) * ((1.0 - ratio) * Block::Identity() + ratio * (m * m.transpose()));
+      // A pair term k (1 - L/r) y differentiates to k [(1 - L/r) I + (L/r) m m^T]: the bond (rest
+      // length |xi|, if intact) and, in contact, the contact spring (rest length d_b).
+      auto term = [&](double k, double rest) {
+        const double ratio = rest / r;
+        return Block(k * ((1.0 - ratio) * Block::Identity() + ratio * (m * m.transpose())));
+      };
+      Block k = Block::Zero();
+      if (body.bond_intact(b)) k += term(body.bond_stiffness(b), body.bond_length(b));
+      if (body.has_contact() && r < body.contact_distance(b)) k += term(body.contact_stiffness(b), body.contact_distance(b));
       diagonal -= k;
       for (int a = 0; a < Dim; ++a)
         for (int c = 0; c < Dim; ++c) entries.emplace_back(Dim * i + a, Dim * j + c, k(a, c));

@@ -2,8 +2,11 @@
 /// @file
 /// A bond-based peridynamic body: points, families in CSR form, bond constants with the
 /// partial-volume and energy surface corrections, forces (Eq. 12), energy, stable step,
-/// and optional bond breakage (Eq. 10) and damage (Eq. 11).
+/// optional bond breakage (Eq. 10) and damage (Eq. 11), and LAMMPS peri's optional
+/// short-range contact force.
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -29,6 +32,9 @@ struct BodySetup {
   double surface_correction_strain = 1e-3;  ///< strain of the fictitious states
   std::vector<std::uint8_t> fixed;  ///< 1 = point held at its initial state (no force, never moves); empty = none
   std::optional<double> critical_stretch;  ///< s0 of Eq. 10; empty = bonds never break
+  /// LAMMPS `pair_style peri/pmb`'s short-range contact force (see Body): off unless asked for,
+  /// and then compiled into its own force kernel, so a body without it pays nothing.
+  bool contact = false;
 };
 
 /// The discrete body. Each ordered bond b = (i, j) of point i (j = neighbour(b)) carries a
@@ -39,6 +45,15 @@ struct BodySetup {
 /// The surface correction factor G_b is `(g_i + g_j)/2` in 1D and the ellipse/ellipsoid
 /// interpolation `(sum_d (n_d / gbar_d)^2)^(-1/2)` in 2D/3D (n = xi/|xi|, gbar_d = (g_i,d + g_j,d)/2),
 /// where g_i,d makes point i's energy in the fictitious state u = eps x_d e_d classical.
+///
+/// Contact (BodySetup::contact), as LAMMPS peri/pmb computes it: a pair closer than
+/// d_b = min(0.9 |xi_b|, 1.35 dx) adds `k_c (1 - d_b / |y_b|) y_b` to f_i, k_c = 15 c V_j / delta
+/// (a compression-only spring of rest length d_b: only pairs compressed by more than 10% touch),
+/// and `1/4 k_c (|y_b| - d_b)^2` to W_i; no partial volume, surface factor or breakage acts on it.
+/// pdmls looks for contact among the pairs of the reference families (broken bonds included),
+/// LAMMPS among all pairs near each other in the current state: the two agree as long as no pair
+/// that started farther apart than delta comes within its d (contacts_outside_families() == 0),
+/// i.e. unless separate fragments or bodies collide.
 template <int Dim>
 class Body {
  public:
@@ -69,16 +84,32 @@ class Body {
   /// g_i,d of the surface correction (all 1 when it is off).
   [[nodiscard]] const Points<Dim>& surface_factors() const noexcept { return surface_factors_; }
 
+  /// Whether the contact force is on (BodySetup::contact).
+  [[nodiscard]] bool has_contact() const noexcept { return contact_factor_ > 0.0; }
+  /// d_b = min(0.9 |xi_b|, 1.35 dx) [m], the distance below which bond b's pair repels (with contact on).
+  [[nodiscard]] double contact_distance(std::int64_t b) const noexcept {
+    return std::min(0.9 * length_[b], 1.35 * spacing_);
+  }
+  /// k_c = 15 c V_j / delta of bond b's pair [N/m^4 per metre of overlap]; 0 without contact.
+  [[nodiscard]] double contact_stiffness(std::int64_t b) const noexcept {
+    return contact_factor_ * volumes_[neighbour_[b]];
+  }
+  /// Pairs (i < j) outside the reference families that are closer than min(0.9 |x_j - x_i|, 1.35 dx)
+  /// at displacement u: the contacts LAMMPS would see and this body does not. 0 without contact.
+  [[nodiscard]] long contacts_outside_families(const Dofs& u) const;
+
   /// Body force density b_i [N/m^3] on point i (e.g. a boundary-layer load).
   void set_body_force(int i, const Vec<Dim>& b);
   [[nodiscard]] const Dofs& body_force() const noexcept { return body_force_; }
 
   /// f = internal force density + body force density [N/m^3] per DOF; 0 at fixed points.
-  /// Deterministic: each point sums its own bonds in order, so the result is bitwise the
-  /// same for any number of OpenMP threads.
+  /// Deterministic: each point sums its own bonds in order (in exactly the arithmetic of the
+  /// formula above), so the result is bitwise the same for any number of OpenMP threads and
+  /// any SIMD width. Runs of at least kLanes consecutive points whose families have the same
+  /// index pattern (rows of a lattice) are computed kLanes points at a time.
   void forces(const Dofs& u, Dofs& f) const;
 
-  /// W_i [J/m^3] per point.
+  /// W_i [J/m^3] per point (contact energy included when contact is on).
   [[nodiscard]] Eigen::VectorXd strain_energy_density(const Dofs& u) const;
   /// sum_i W_i V_i [J].
   [[nodiscard]] double strain_energy(const Dofs& u) const;
@@ -92,7 +123,10 @@ class Body {
   }
 
   /// dt_crit = min over free points of sqrt(2 rho / sum_b k_b) (Silling & Askari 2005, with
-  /// the bond constants actually used, i.e. including fac and G) [s].
+  /// the bond constants actually used, i.e. including fac and G) [s]. With contact on, k_c is
+  /// added for the pairs that touch from 10% compression on (|xi| <= 1.5 dx, where d = 0.9 |xi|):
+  /// 0.60 of the contact-free step on a cubic lattice with delta = 3.015 dx. Farther pairs touch
+  /// only beyond 22% compression (|xi| = sqrt 3 dx), and such states need a smaller step still.
   [[nodiscard]] double stable_time_step() const;
 
   /// Whether bonds can break (a critical stretch was given).
@@ -104,9 +138,23 @@ class Body {
   [[nodiscard]] Eigen::VectorXd damage() const;
 
  private:
-  template <bool Breakable>
+  /// Points computed together by the block kernel (one SIMD lane each).
+  static constexpr int kLanes = 8;
+  /// kLanes consecutive points first .. first + kLanes - 1 whose bonds t have the same
+  /// neighbour offset j - i; lanes below write_from overlap the previous block and are not written.
+  struct PointBlock {
+    int first = 0, write_from = 0;
+  };
+
+  template <bool Breakable, bool Contact>
   void forces_impl(const Dofs& u, Dofs& f) const;
+  template <bool Breakable, bool Contact>
+  void block_forces(std::size_t q, const double* u, double* f) const;
+  template <bool Breakable, bool Contact>
+  void point_forces(int i, const double* u, double* f) const;
   void apply_surface_correction(double youngs_modulus, double strain);
+  void build_blocks();
+  void copy_intact_to_blocks();
 
   Points<Dim> points_;
   std::vector<double> volumes_;
@@ -121,6 +169,16 @@ class Body {
   Dofs body_force_;
   std::optional<double> critical_stretch_;
   std::vector<std::uint8_t> intact_;  ///< per bond, only when breakable
+  double contact_factor_ = 0.0;       ///< 15 c / delta with contact on, else 0
+
+  // The force kernel's layout (built last by the constructor from the CSR data above).
+  std::vector<double> coords_;                     ///< reference coordinates by axis: axis d of point i at d n + i
+  std::vector<PointBlock> blocks_;
+  std::vector<std::int64_t> block_bond_begin_;     ///< block q's bonds: [begin[q], begin[q + 1])
+  std::vector<int> block_offset_;                  ///< j - i of a block's bond t (all lanes)
+  std::vector<double> block_stiffness_;            ///< k of bond t, lane l at kLanes t + l
+  std::vector<std::uint8_t> block_intact_;         ///< same layout, only when breakable
+  std::vector<int> single_points_;                 ///< points in no block, summed one by one
 };
 
 }  // namespace pdmls
