@@ -408,6 +408,20 @@ Eigen::VectorXd Body<Dim>::damage() const {
 }
 
 template <int Dim>
+long Body<Dim>::pairs_in_contact(const Dofs& u) const {
+  require(u.size() == dofs(), "Body::pairs_in_contact: displacement has {} entries, the body {} DOFs", u.size(),
+          dofs());
+  long count = 0;
+  for (int i = 0; has_contact() && i < size(); ++i)
+    for (std::int64_t b = offset_[i]; b < offset_[i + 1]; ++b) {
+      const int j = neighbour_[b];
+      count += norm_of<Dim>(components<Dim>((points_[j] - points_[i]) + (point_dofs<Dim>(u, j) - point_dofs<Dim>(u, i)))) <
+               contact_distance(b);
+    }
+  return count;
+}
+
+template <int Dim>
 long Body<Dim>::contacts_outside_families(const Dofs& u) const {
   require(u.size() == dofs(), "Body::contacts_outside_families: displacement has {} entries, the body {} DOFs",
           u.size(), dofs());

@@ -67,6 +67,8 @@ class Body {
   [[nodiscard]] double density() const noexcept { return density_; }
   [[nodiscard]] double horizon() const noexcept { return horizon_; }
   [[nodiscard]] double micromodulus() const noexcept { return micromodulus_; }
+  /// Lattice spacing dx [m] (the partial-volume node radius is dx/2; LAMMPS's lc).
+  [[nodiscard]] double spacing() const noexcept { return spacing_; }
   [[nodiscard]] const Points<Dim>& points() const noexcept { return points_; }
   [[nodiscard]] const std::vector<double>& volumes() const noexcept { return volumes_; }
   [[nodiscard]] bool is_fixed(int i) const noexcept { return !fixed_.empty() && fixed_[i] != 0; }
@@ -94,6 +96,9 @@ class Body {
   [[nodiscard]] double contact_stiffness(std::int64_t b) const noexcept {
     return contact_factor_ * volumes_[neighbour_[b]];
   }
+  /// Ordered family pairs (bonds b, intact or broken) in contact at displacement u (|y_b| < d_b);
+  /// 0 without contact.
+  [[nodiscard]] long pairs_in_contact(const Dofs& u) const;
   /// Pairs (i < j) outside the reference families that are closer than min(0.9 |x_j - x_i|, 1.35 dx)
   /// at displacement u: the contacts LAMMPS would see and this body does not. 0 without contact.
   [[nodiscard]] long contacts_outside_families(const Dofs& u) const;

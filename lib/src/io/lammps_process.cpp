@@ -1,0 +1,70 @@
+#include "pdmls/io/lammps_process.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "pdmls/core/error.hpp"
+#include "pdmls/io/output_files.hpp"
+#include "text_file.hpp"
+
+namespace pdmls {
+namespace {
+
+std::string shell_quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+}  // namespace
+
+ScratchDirectory::ScratchDirectory() {
+  std::string pattern = (std::filesystem::temp_directory_path() / "pdmls-lammps-XXXXXX").string();
+  if (::mkdtemp(pattern.data()) == nullptr)
+    fail_input("cannot create a scratch folder under {}", std::filesystem::temp_directory_path().string());
+  path_ = pattern;
+}
+
+ScratchDirectory::~ScratchDirectory() {
+  std::error_code ignored;
+  std::filesystem::remove_all(path_, ignored);
+}
+
+std::string run_lammps(const std::filesystem::path& folder, const std::vector<std::pair<std::string, std::string>>& files,
+                       const std::string& input, const LammpsCommand& command) {
+  for (const auto& [name, content] : files) write_file_atomically(folder / name, content);
+  std::string launcher = shell_quoted(command.lmp);
+  if (command.ranks > 1)
+    launcher = fmt::format("mpirun {}--oversubscribe -np {} {}", ::geteuid() == 0 ? "--allow-run-as-root " : "",
+                           command.ranks, launcher);
+  const std::string cmd = fmt::format("cd {} && {} -in {} -log log.lammps -screen none > lammps.out 2>&1",
+                                      shell_quoted(folder.string()), launcher, shell_quoted(input));
+  const int status = std::system(cmd.c_str());
+  if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::string out;
+    try {
+      out = detail::read_text_file(folder / "lammps.out");
+    } catch (const Error&) {
+    }
+    if (out.size() > 800) out = "..." + out.substr(out.size() - 800);
+    for (char& ch : out)  // one-line message
+      if (ch == '\n') ch = ' ';
+    fail_input("LAMMPS failed (exit {}): {}: {}", WIFEXITED(status) ? WEXITSTATUS(status) : -1, cmd,
+               out.empty() ? "(no output; is LAMMPS installed? make deps)" : out);
+  }
+  return cmd;
+}
+
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string one;
+  in >> one;
+  return one.empty() ? "unknown" : one;
+}
+
+}  // namespace pdmls

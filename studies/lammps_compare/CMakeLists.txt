@@ -1,0 +1,2 @@
+add_executable(lammps_compare main.cpp)
+target_link_libraries(lammps_compare PRIVATE pdmls)
