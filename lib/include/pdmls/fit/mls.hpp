@@ -61,6 +61,10 @@ struct ShapeFunctions {
   /// sum_k grad(k, :) values[index[k]]. Precondition: status == ok and gradients computed.
   /// Throws Error(input) if `values` is too short or no gradients were computed.
   [[nodiscard]] Vec<Dim> gradient(const Eigen::VectorXd& values) const;
+  /// The same for a vector field with Dim components per node in the DOF layout of
+  /// core/types.hpp (component d of node i at u[Dim i + d]), e.g. a PD displacement at one
+  /// time step: sum_k phi[k] u_{index[k]}. Throws Error(input) if `u` is too short for `index`.
+  [[nodiscard]] Vec<Dim> vector_value(const Dofs& u) const;
 
   /// Sizes phi to n entries and grad to n x Dim (or 0 x Dim), keeping capacity. Entries are unspecified.
   void resize(int n, bool with_gradients);
@@ -117,11 +121,15 @@ class Mls {
 /// Leave-one-out residuals at the nodes, from the exact closed form
 /// r_i = (y_i - yhat_i) / (1 - Phi_i(x_i)) (no refits). Exact because the weights of the fit
 /// at x_i do not depend on the values: removing node i is a rank-one change of A(x_i).
+/// Where 1 - Phi_i(x_i) < 1e-4 (a nearly interpolating fit, e.g. a narrow exponential weight)
+/// the closed form would amplify the rounding in Phi by more than 1e4, so r_i comes from an
+/// explicit refit at x_i over i's support without node i.
 struct LeaveOneOut {
   Eigen::VectorXd residual;   ///< r_i per node; NaN where the node's fit is not ok
   double rms = 0.0;           ///< RMS over the nodes whose residual is valid (NaN if none is)
   /// Worst status met, by severity ok < ill_conditioned < singular < too_few_neighbours;
-  /// singular also when |1 - Phi_i(x_i)| < 1e-12 (node i alone decides its own fit).
+  /// singular also when |1 - Phi_i(x_i)| < 1e-12 (node i alone decides its own fit); a refit's
+  /// own status when it is not ok.
   FitStatus status = FitStatus::ok;
   int worst_node = -1;        ///< the first node with that worst status (-1 if all ok)
 };
