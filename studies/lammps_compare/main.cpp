@@ -24,7 +24,8 @@
 //                atoms of energy per unit volume, as LAMMPS reports them: pdmls's J divided by V),
 //                rel_err (the larger difference / the initial energy)
 //   timing.csv   code, workers, points, ordered_bonds, evaluations, seconds, ns_per_bond, cpu_percent,
-//                load_average (pdmls: wall time of its force evaluations; LAMMPS: its log's Pair line)
+//                load_average (pdmls: wall time of its force evaluations; LAMMPS: its log's Pair line;
+//                cpu_percent: the CPU time the workers got / (their wall time x workers))
 //   summary.csv  check, value, limit, pass;     bar.in, log.lammps: LAMMPS's input and log
 // Exit code 3 if a check fails; the message names the worst atom.
 
@@ -252,9 +253,10 @@ void LammpsCompare::run() {
   const auto bonds = static_cast<double>(body.bond_count());
   timing_.row() << (p_.arithmetic == "lammps" ? "pdmls-lammps-arithmetic" : "pdmls") << omp_get_max_threads() << n
                 << static_cast<long>(bonds) << timed.calls << timed.wall << 1e9 * timed.wall / (bonds * timed.calls)
-                << (timed.cpu > 0 ? std::optional(100.0 * timed.cpu / timed.wall) : std::nullopt) << load_average();
+                << (timed.cpu > 0 ? std::optional(100.0 * timed.cpu / (timed.wall * omp_get_max_threads())) : std::nullopt)
+                << load_average();
   const double pair = last.section_seconds("Pair");
-  timing_.row() << "lammps" << last.procs << n << static_cast<long>(bonds) << last.steps << pair
+  timing_.row() << "lammps" << last.mpi_tasks << n << static_cast<long>(bonds) << last.steps << pair
                 << 1e9 * pair / (bonds * static_cast<double>(last.steps)) << last.cpu_percent << load_average();
 }
 

@@ -87,6 +87,7 @@ LammpsLog LammpsLog::parse(std::string_view text, std::string source) {
       table_line = number;
     } else if (run && w.size() >= 2 && w[1] == "CPU" && !w[0].empty() && w[0].back() == '%') {
       run->cpu_percent = value(w[0].substr(0, w[0].size() - 1), "CPU percentage");
+      if (w.size() >= 6 && w[5] == "MPI") run->mpi_tasks = static_cast<int>(value(w[4], "MPI task count"));
     } else if (run && w[0] == "Section" && w.size() > 1 && w[1] == "|") {
       in_breakdown = true;
     } else if (in_breakdown && w.size() >= 7 && w[1] == "|" && w[3] == "|" && w[5] == "|") {

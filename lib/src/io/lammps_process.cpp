@@ -42,7 +42,9 @@ std::string run_lammps(const std::filesystem::path& folder, const std::vector<st
   if (command.ranks > 1)
     launcher = fmt::format("mpirun {}--oversubscribe -np {} {}", ::geteuid() == 0 ? "--allow-run-as-root " : "",
                            command.ranks, launcher);
-  const std::string cmd = fmt::format("cd {} && {} -in {} -log log.lammps -screen none > lammps.out 2>&1",
+  // One OpenMP thread per rank: peri/pmb has no threaded style in Debian's build, and LAMMPS
+  // would otherwise count OMP_NUM_THREADS into its "procs".
+  const std::string cmd = fmt::format("cd {} && OMP_NUM_THREADS=1 {} -in {} -log log.lammps -screen none > lammps.out 2>&1",
                                       shell_quoted(folder.string()), launcher, shell_quoted(input));
   const int status = std::system(cmd.c_str());
   if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {

@@ -40,6 +40,7 @@ TEST(LammpsLog, ReadsThermoTimingsAndBonds) {
   EXPECT_EQ(run.columns, (std::vector<std::string>{"Step", "KinEng", "PotEng"}));
   EXPECT_EQ(run.column("PotEng"), (std::vector<double>{869132045.87025797, 672077236.59662187}));
   EXPECT_EQ(run.procs, 2);
+  EXPECT_EQ(run.mpi_tasks, 2);
   EXPECT_EQ(run.steps, 100);
   EXPECT_DOUBLE_EQ(run.loop_seconds, 70.5063);
   EXPECT_DOUBLE_EQ(run.cpu_percent, 21.5);

@@ -18,9 +18,10 @@ struct LammpsLogRun {
   std::vector<std::string> columns;       ///< the thermo header, e.g. Step KinEng PotEng
   std::vector<std::vector<double>> rows;  ///< one per thermo line
   double loop_seconds = 0.0;              ///< "Loop time of T on P procs for N steps"
-  int procs = 0;
+  int procs = 0;                          ///< as LAMMPS counts them: MPI tasks x OpenMP threads
+  int mpi_tasks = 0;                      ///< "... with N MPI tasks x M OpenMP threads"
   long steps = 0;
-  double cpu_percent = 0.0;               ///< "X% CPU use with ..." (LAMMPS's CPU time / wall time)
+  double cpu_percent = 0.0;               ///< "X% CPU use with ..." (LAMMPS's CPU time / wall time, per task)
   /// "MPI task timing breakdown" rows: section name -> (min, avg, max) wall time [s].
   std::vector<std::pair<std::string, std::array<double, 3>>> sections;
 

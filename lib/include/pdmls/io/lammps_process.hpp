@@ -29,7 +29,7 @@ struct LammpsCommand {
 };
 
 /// Writes `files` (name, content) into `folder` and runs `<command> -in <input> -log log.lammps
-/// -screen none` there. Returns the shell command. Throws Error(input) if LAMMPS cannot be
+/// -screen none` there, with OMP_NUM_THREADS=1 (MPI ranks only). Returns the shell command. Throws Error(input) if LAMMPS cannot be
 /// started or exits with an error, quoting the end of its output.
 std::string run_lammps(const std::filesystem::path& folder, const std::vector<std::pair<std::string, std::string>>& files,
                        const std::string& input, const LammpsCommand& command);

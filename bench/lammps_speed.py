@@ -1,0 +1,92 @@
+#!/usr/bin/python3
+"""pdmls vs LAMMPS peri/pmb: nanoseconds per ordered bond, side by side on this machine (issue 8).
+
+    /usr/bin/python3 bench/lammps_speed.py [--repeat 3] [--out reports/data/lammps_compare/speed.csv]
+
+Runs build/bin/lammps_compare (which runs LAMMPS, then pdmls, and checks that they agree) on the
+default 100 x 10 x 10 bar (1000 steps) and on a 200 x 20 x 20 bar (100 steps), each twice per
+repeat: pdmls on 1 OpenMP thread with LAMMPS serial, and pdmls on 2 threads (OMP_NUM_THREADS=2)
+with LAMMPS under `mpirun -np 2`. Times: pdmls's force evaluations (wall clock, inside the run),
+LAMMPS's `Pair` line (wall clock, its log); each per ordered bond and evaluation. Repeats are
+interleaved so that a change of machine load hits every configuration alike; the CSV keeps the
+median, min and max, the CPU share the workers actually got (100% = a core each all the time)
+and the load average seen.
+Columns: bar, points, ordered_bonds, code, workers, runs, ns_per_bond (median), ns_per_bond_min,
+ns_per_bond_max, core_ns_per_bond (median x workers), cpu_percent, speedup_vs_lammps_serial
+(LAMMPS serial median / this median, per core), load_min, load_max.
+"""
+import argparse
+import csv
+import io
+import os
+import pathlib
+import statistics
+import subprocess
+import sys
+import tempfile
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+BARS = [("100,10,10", 1000), ("200,20,20", 100)]
+CONFIGS = [(1, 1), (2, 2)]  # (pdmls threads, LAMMPS ranks)
+
+
+def timing(out):
+    """The rows of a lammps_compare timing.csv, and its provenance line."""
+    lines = (out / "timing.csv").read_text().splitlines()
+    rows = list(csv.DictReader(io.StringIO("\n".join(ln for ln in lines if not ln.startswith("#")))))
+    return rows, lines[0]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--exe", default=str(ROOT / "build" / "bin" / "lammps_compare"))
+    ap.add_argument("--out", default=str(ROOT / "reports" / "data" / "lammps_compare" / "speed.csv"))
+    a = ap.parse_args()
+    samples, provenance = {}, ""
+    with tempfile.TemporaryDirectory() as tmp:
+        for repeat in range(a.repeat):
+            for points, steps in BARS:
+                for threads, ranks in CONFIGS:
+                    out = pathlib.Path(tmp) / f"{points}-{threads}-{repeat}"
+                    cmd = [a.exe, "--points", points, "--steps", str(steps), "--dump-every", str(steps),
+                           "--np", str(ranks), "--out", str(out)]
+                    proc = subprocess.run(cmd, capture_output=True, text=True,
+                                          env=dict(os.environ, OMP_NUM_THREADS=str(threads)))
+                    if proc.returncode != 0:
+                        sys.exit(f"{' '.join(cmd)} failed ({proc.returncode}):\n{proc.stdout}{proc.stderr}")
+                    rows, provenance = timing(out)
+                    for r in rows:
+                        samples.setdefault((points, r["code"], int(r["workers"])), []).append(r)
+                        print(f"{points:>10} {r['code']:>7} x{r['workers']}: {float(r['ns_per_bond']):6.2f} ns/bond "
+                              f"(cpu {r['cpu_percent'] or '?'}%, load {r['load_average']})", flush=True)
+    header = ["bar", "points", "ordered_bonds", "code", "workers", "runs", "ns_per_bond", "ns_per_bond_min",
+              "ns_per_bond_max", "core_ns_per_bond", "cpu_percent", "speedup_vs_lammps_serial", "load_min",
+              "load_max"]
+    table = []
+    for (points, code, workers), rs in samples.items():
+        ns = [float(r["ns_per_bond"]) for r in rs]
+        load = [float(r["load_average"]) for r in rs]
+        serial = statistics.median(float(r["ns_per_bond"]) for r in samples[(points, "lammps", 1)])
+        core = statistics.median(ns) * workers
+        table.append([points.replace(",", "x"), rs[0]["points"], rs[0]["ordered_bonds"], code, workers, len(rs),
+                      statistics.median(ns), min(ns), max(ns), core,
+                      statistics.median(float(r["cpu_percent"]) for r in rs), serial / core, min(load), max(load)])
+    git = next((w for w in provenance.split() if w.startswith("git=")), "git=unknown")
+    out = pathlib.Path(a.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp_out = out.with_suffix(".tmp")
+    with open(tmp_out, "w") as f:
+        f.write(f"# study=lammps_speed {git} repeat={a.repeat} bars={';'.join(f'{p}x{s}steps' for p, s in BARS)} "
+                f"configs=pdmls-threads/lammps-ranks:1/1;2/2 cores={os.cpu_count()}\n")
+        f.write("# times: pdmls = wall time of its force evaluations inside lammps_compare; LAMMPS = the Pair line "
+                "of its log; both per ordered bond and evaluation\n")
+        f.write(",".join(header) + "\n")
+        for row in table:
+            f.write(",".join(f"{v:.4g}" if isinstance(v, float) else str(v) for v in row) + "\n")
+    tmp_out.replace(out)
+    print(f"wrote {out}")
+
+
+if __name__ == "__main__":
+    main()

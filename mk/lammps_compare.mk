@@ -1,0 +1,31 @@
+# lammps_compare: pdmls vs LAMMPS peri/pmb on a 3D bar (issue 8): agreement atom by atom, the
+# experiment on where the remaining difference comes from, and the cost per ordered bond.
+STUDIES  += lammps_compare
+LC_DATA  := reports/data/lammps_compare
+LC_SCENE := studies/lammps_compare/lammps_compare.toml
+# stretch, compress: the comparisons (checked to 1e-15 m). The other three are measurements for the
+# rounding experiment (LAMMPS's position arithmetic mimicked; the bar moved to x = 1 m, where 1e-15 m
+# is not reachable), so their limit is lifted to 1e-12 m and the report gives the values.
+LC_RUNS  := stretch compress lammps_arithmetic origin_1m origin_1m_lammps_arithmetic
+LC_ARGS_stretch :=
+LC_ARGS_compress := --strain -0.12 --contact
+LC_ARGS_lammps_arithmetic := --arithmetic lammps
+LC_ARGS_origin_1m := --origin 1,0,0 --tolerance 1e-12
+LC_ARGS_origin_1m_lammps_arithmetic := --origin 1,0,0 --arithmetic lammps --tolerance 1e-12
+LC_CSV   := $(foreach r,$(LC_RUNS),$(LC_DATA)/$(r)/summary.csv) $(LC_DATA)/speed.csv
+LC_FIGS  := $(addprefix reports/figures/lammps_compare_,probes.png rounding.png speed.png)
+FIGURES  += $(LC_FIGS)
+
+# One run writes frames, probes, energy, timing and summary together; summary.csv stands for them.
+$(LC_DATA)/%/summary.csv: $(BIN)/lammps_compare $(LC_SCENE)
+	$(BIN)/lammps_compare --config $(LC_SCENE) $(LC_ARGS_$*) --out $(LC_DATA)/$*
+
+# Side by side on this machine: a few minutes (LAMMPS serial and mpirun -np 2, pdmls 1 and 2 threads).
+$(LC_DATA)/speed.csv: $(BIN)/lammps_compare bench/lammps_speed.py
+	$(PY) bench/lammps_speed.py --out $@
+
+reports/figures/lammps_compare_%.png: reports/lammps_compare/%.gp reports/common.gp $(LC_CSV)
+	@mkdir -p reports/figures
+	gnuplot -e "data='$(LC_DATA)'; out='$@'" $<
+
+lammps_compare-figures: $(LC_FIGS)
