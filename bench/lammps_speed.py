@@ -1,19 +1,22 @@
 #!/usr/bin/python3
 """pdmls vs LAMMPS peri/pmb: nanoseconds per ordered bond, side by side on this machine (issue 8).
 
-    /usr/bin/python3 bench/lammps_speed.py [--repeat 3] [--out reports/data/lammps_compare/speed.csv]
+    /usr/bin/python3 bench/lammps_speed.py [--repeat 5] [--out reports/data/lammps_compare/speed.csv]
 
 Runs build/bin/lammps_compare (which runs LAMMPS, then pdmls, and checks that they agree) on the
 default 100 x 10 x 10 bar (1000 steps) and on a 200 x 20 x 20 bar (100 steps), each twice per
 repeat: pdmls on 1 OpenMP thread with LAMMPS serial, and pdmls on 2 threads (OMP_NUM_THREADS=2)
 with LAMMPS under `mpirun -np 2`. Times: pdmls's force evaluations (wall clock, inside the run),
 LAMMPS's `Pair` line (wall clock, its log); each per ordered bond and evaluation. Repeats are
-interleaved so that a change of machine load hits every configuration alike; the CSV keeps the
-median, min and max, the CPU share the workers actually got (100% = a core each all the time)
-and the load average seen.
-Columns: bar, points, ordered_bonds, code, workers, runs, ns_per_bond (median), ns_per_bond_min,
-ns_per_bond_max, core_ns_per_bond (median x workers), cpu_percent, speedup_vs_lammps_serial
-(LAMMPS serial median / this median, per core), load_min, load_max.
+interleaved so that a change of machine load hits every configuration alike. On a shared machine
+the wall time of a run depends on what else runs, so the CSV keeps the best run (what the code
+does when it has its cores), the median and the worst, and the CPU time per bond (wall x the CPU
+share the workers got x workers: robust to load for one worker; for two it counts OpenMP/MPI
+waiting as work). Speed-ups are per core: LAMMPS serial / this, best runs and CPU times.
+Columns: bar, points, ordered_bonds, code, workers, runs, ns_min, ns_median, ns_max (wall),
+cpu_ns (median CPU-ns per bond, all workers), cpu_percent (median share per worker), core_ns_min
+(ns_min x workers), speedup_best (LAMMPS serial ns_min / core_ns_min), speedup_cpu (LAMMPS serial
+cpu_ns / cpu_ns), load_min, load_max.
 """
 import argparse
 import csv
@@ -39,7 +42,7 @@ def timing(out):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--exe", default=str(ROOT / "build" / "bin" / "lammps_compare"))
     ap.add_argument("--out", default=str(ROOT / "reports" / "data" / "lammps_compare" / "speed.csv"))
     a = ap.parse_args()
@@ -60,18 +63,22 @@ def main():
                         samples.setdefault((points, r["code"], int(r["workers"])), []).append(r)
                         print(f"{points:>10} {r['code']:>7} x{r['workers']}: {float(r['ns_per_bond']):6.2f} ns/bond "
                               f"(cpu {r['cpu_percent'] or '?'}%, load {r['load_average']})", flush=True)
-    header = ["bar", "points", "ordered_bonds", "code", "workers", "runs", "ns_per_bond", "ns_per_bond_min",
-              "ns_per_bond_max", "core_ns_per_bond", "cpu_percent", "speedup_vs_lammps_serial", "load_min",
-              "load_max"]
+    header = ["bar", "points", "ordered_bonds", "code", "workers", "runs", "ns_min", "ns_median", "ns_max", "cpu_ns",
+              "cpu_percent", "core_ns_min", "speedup_best", "speedup_cpu", "load_min", "load_max"]
+
+    def stats(rs, workers):
+        ns = [float(r["ns_per_bond"]) for r in rs]
+        cpu = [float(r["cpu_percent"]) for r in rs]
+        return ns, cpu, statistics.median(n * c / 100.0 * workers for n, c in zip(ns, cpu))
+
     table = []
     for (points, code, workers), rs in samples.items():
-        ns = [float(r["ns_per_bond"]) for r in rs]
+        ns, cpu, cpu_ns = stats(rs, workers)
+        serial_ns, _, serial_cpu_ns = stats(samples[(points, "lammps", 1)], 1)
         load = [float(r["load_average"]) for r in rs]
-        serial = statistics.median(float(r["ns_per_bond"]) for r in samples[(points, "lammps", 1)])
-        core = statistics.median(ns) * workers
         table.append([points.replace(",", "x"), rs[0]["points"], rs[0]["ordered_bonds"], code, workers, len(rs),
-                      statistics.median(ns), min(ns), max(ns), core,
-                      statistics.median(float(r["cpu_percent"]) for r in rs), serial / core, min(load), max(load)])
+                      min(ns), statistics.median(ns), max(ns), cpu_ns, statistics.median(cpu), min(ns) * workers,
+                      min(serial_ns) / (min(ns) * workers), serial_cpu_ns / cpu_ns, min(load), max(load)])
     git = next((w for w in provenance.split() if w.startswith("git=")), "git=unknown")
     out = pathlib.Path(a.out)
     out.parent.mkdir(parents=True, exist_ok=True)

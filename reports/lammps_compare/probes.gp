@@ -14,7 +14,7 @@ do for [case in "stretch compress"] {
   set ylabel "u_x [μm]"
   set key top right
   plot for [k=1:2] f using ($2*1e6):(column(word(probes,k)."_pdmls_ux_m")*1e6) with lines ls (k+1) \
-           title "pdmls, ".word(probes,k), \
+           title "pdmls, ".word(probes,k) noenhanced, \
        for [k=1:2] f every 25 using ($2*1e6):(column(word(probes,k)."_lammps_ux_m")*1e6) with points \
            pt 6 ps 0.8 lc rgb "#000000" title (k == 1 ? "LAMMPS" : "")
 }
@@ -27,7 +27,7 @@ do for [case in "stretch compress"] {
   set yrange [-5:5]
   set key bottom left horizontal
   plot for [k=1:4] f using ($2*1e6):((column(word(probes,k)."_pdmls_ux_m")-column(word(probes,k)."_lammps_ux_m"))*1e16) \
-       with lines ls (k+1) title word(probes,k)
+       with lines ls (k+1) title word(probes,k) noenhanced
   set yrange [*:*]
 }
 unset multiplot

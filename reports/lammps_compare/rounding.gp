@@ -7,7 +7,7 @@ load "reports/common.gp"
 set output out
 set title "pdmls - LAMMPS over all atoms: LAMMPS's rounding of positions sets the floor"
 ulp(x) = 2.0**(floor(log(x)/log(2.0)) - 52)
-u2(o) = (sum [i=0:99] ulp(o + (i + 0.5)*1e-3)**2 / 100.0 + 2.0 * sum [j=0:9] ulp((j + 0.5)*1e-3)**2 / 10.0) / 3.0
+u2(o) = ((sum [i=0:99] (ulp(o + (i + 0.5)*1e-3)**2)) / 100.0 + 2.0 * (sum [j=0:9] (ulp((j + 0.5)*1e-3)**2)) / 10.0) / 3.0
 model(n, o) = sqrt(n / 24.0) * sqrt(u2(o))
 set logscale y
 set format y "10^{%L}"

@@ -1,6 +1,7 @@
 #include "pdmls/pd/body.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 

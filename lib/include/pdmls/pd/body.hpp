@@ -6,7 +6,6 @@
 /// short-range contact force.
 
 #include <algorithm>
-#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -110,8 +109,8 @@ class Body {
   /// f = internal force density + body force density [N/m^3] per DOF; 0 at fixed points.
   /// Deterministic: each point sums its own bonds in order (in exactly the arithmetic of the
   /// formula above), so the result is bitwise the same for any number of OpenMP threads and
-  /// any SIMD width. Runs of at least kLanes consecutive points whose families have the same
-  /// index pattern (rows of a lattice) are computed kLanes points at a time.
+  /// any SIMD width. Runs of at least 8 consecutive points whose families have the same index
+  /// pattern (rows of a lattice) are computed 8 points at a time, one per SIMD lane.
   void forces(const Dofs& u, Dofs& f) const;
 
   /// W_i [J/m^3] per point (contact energy included when contact is on).
