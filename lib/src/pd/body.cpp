@@ -39,6 +39,12 @@ Body<Dim>::Body(const BodySetup<Dim>& s)
     for (int d = 0; d < Dim; ++d)
       require(std::isfinite(points_[i][d]), "Body: coordinate {} of point {} is not finite", d, i);
   }
+  const auto& scale = s.micromodulus_scale;
+  require(scale.empty() || scale.size() == n, "Body: micromodulus scale has {} entries for {} points", scale.size(),
+          n);
+  for (std::size_t i = 0; i < scale.size(); ++i)
+    require(scale[i] > 0.0 && std::isfinite(scale[i]), "Body: micromodulus scale of point {} must be positive, got {}",
+            i, scale[i]);
   if (critical_stretch_)
     require(*critical_stretch_ > 0.0, "Body: critical stretch must be positive, got {}", *critical_stretch_);
 
@@ -65,6 +71,10 @@ Body<Dim>::Body(const BodySetup<Dim>& s)
     for (std::int64_t b = offset_[i]; b < offset_[i + 1]; ++b) {
       const double fac = partial_volume_ ? partial_volume_factor(length_[b], horizon_, node_radius) : 1.0;
       stiffness_[b] = micromodulus_ * fac * volumes_[neighbour_[b]] / length_[b];
+      if (!scale.empty()) {
+        const double si = scale[i], sj = scale[neighbour_[b]];
+        stiffness_[b] *= 2.0 * si * sj / (si + sj);
+      }
     }
 
   surface_factors_.assign(n, Vec<Dim>::Ones());
@@ -72,16 +82,16 @@ Body<Dim>::Body(const BodySetup<Dim>& s)
     require(s.youngs_modulus > 0.0, "Body: the surface correction needs E > 0, got {}", s.youngs_modulus);
     require(s.surface_correction_strain > 0.0, "Body: surface correction strain must be positive, got {}",
             s.surface_correction_strain);
-    apply_surface_correction(s.youngs_modulus, s.surface_correction_strain);
+    apply_surface_correction(s.youngs_modulus, s.surface_correction_strain, scale);
   }
   body_force_ = Dofs::Zero(dofs());
   if (critical_stretch_) intact_.assign(neighbour_.size(), 1);
 }
 
 template <int Dim>
-void Body<Dim>::apply_surface_correction(double youngs_modulus, double strain) {
+void Body<Dim>::apply_surface_correction(double youngs_modulus, double strain, const std::vector<double>& scale) {
   const int n = size();
-  const double target = uniaxial_strain_energy_density<Dim>(youngs_modulus, strain);
+  const double classical = uniaxial_strain_energy_density<Dim>(youngs_modulus, strain);
   for (int d = 0; d < Dim; ++d) {
     Dofs u = Dofs::Zero(dofs());
     for (int i = 0; i < n; ++i) u[Dim * i + d] = strain * points_[i][d];
@@ -90,7 +100,7 @@ void Body<Dim>::apply_surface_correction(double youngs_modulus, double strain) {
       if (!(w[i] > 0.0))
         fail_numerics("Body: surface correction: point {} stores no energy in the uniaxial state along axis {}", i,
                       d);
-      surface_factors_[i][d] = target / w[i];
+      surface_factors_[i][d] = (scale.empty() ? classical : scale[i] * classical) / w[i];
     }
   }
   for (int i = 0; i < n; ++i)

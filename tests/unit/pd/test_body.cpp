@@ -197,7 +197,51 @@ TEST(Body, BondsBreakBeyondTheCriticalStretchAndDamageFollows) {
   EXPECT_EQ(rod.break_bonds(u), 0);  // irreversible, nothing new
 }
 
+TEST(Body, MicromodulusScaleUsesTheHarmonicMeanAcrossMaterials) {
+  auto s = rod_setup(false, 200);
+  const Body<1> plain(s);
+  s.micromodulus_scale.assign(s.points.size(), 1.0);
+  for (std::size_t i = 100; i < s.points.size(); ++i) s.micromodulus_scale[i] = 9.0;  // stiff from point 100 on
+  const Body<1> mixed(s);
+  for (int i : {50, 100, 150}) {
+    for (std::int64_t b = plain.bond_begin(i); b < plain.bond_begin(i + 1); ++b) {
+      const double si = s.micromodulus_scale[i], sj = s.micromodulus_scale[plain.neighbour(b)];
+      EXPECT_DOUBLE_EQ(mixed.bond_stiffness(b), plain.bond_stiffness(b) * 2.0 * si * sj / (si + sj))
+          << "bond " << i << "-" << plain.neighbour(b);
+    }
+  }
+  // A bond across the interface (scales 1 and 9) is 1.8 times as stiff: springs in series.
+  const std::int64_t across = mixed.bond_begin(99) + (mixed.bond_begin(100) - mixed.bond_begin(99)) - 1;
+  ASSERT_GE(mixed.neighbour(across), 100);
+  EXPECT_NEAR(mixed.bond_stiffness(across) / plain.bond_stiffness(across), 1.8, 1e-12);
+  // Stiffer points: the stable step shrinks by 1/sqrt(9).
+  EXPECT_NEAR(mixed.stable_time_step() / plain.stable_time_step(), 1.0 / 3.0, 1e-12);
+}
+
+TEST(Body, SurfaceCorrectionMakesEachMaterialClassical) {
+  auto s = rod_setup(true, 200);
+  s.micromodulus_scale.assign(s.points.size(), 1.0);
+  for (std::size_t i = 100; i < s.points.size(); ++i) s.micromodulus_scale[i] = 1e4;
+  const Body<1> rod(s);
+  const double eps = 1e-3, classical = 0.5 * kE * eps * eps;
+  const Eigen::VectorXd w = rod.strain_energy_density(uniaxial(rod, 0, eps));
+  EXPECT_NEAR(w[50] / classical, 1.0, 1e-12);        // soft bulk
+  EXPECT_NEAR(w[150] / (1e4 * classical), 1.0, 1e-12);  // stiff bulk
+  // Bonds across the interface are ~2 (harmonic mean of 1 and 1e4): seen from the stiff side the soft
+  // material is nearly a void, so the first stiff points get the free-end factors (2.0, 1.639, 1.205).
+  const auto& g = rod.surface_factors();
+  EXPECT_NEAR(g[100][0], 2.000, 2e-3);
+  EXPECT_NEAR(g[101][0], 1.639, 2e-3);
+  EXPECT_NEAR(g[102][0], 1.205, 2e-3);
+}
+
 TEST(Body, RejectsBadSetups) {
+  auto s0 = rod_setup(true);
+  s0.micromodulus_scale.assign(s0.points.size() - 1, 1.0);
+  EXPECT_THROW(Body<1>{s0}, Error);
+  s0.micromodulus_scale.assign(s0.points.size(), 1.0);
+  s0.micromodulus_scale[7] = 0.0;
+  EXPECT_THROW(Body<1>{s0}, Error);
   auto s = rod_setup(true);
   s.horizon = 0.0;
   EXPECT_THROW(Body<1>{s}, Error);

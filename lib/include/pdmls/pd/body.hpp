@@ -28,6 +28,11 @@ struct BodySetup {
   bool surface_correction = true; ///< energy-method correction (one fictitious uniaxial state per axis)
   double surface_correction_strain = 1e-3;  ///< strain of the fictitious states
   std::vector<std::uint8_t> fixed;  ///< 1 = point held at its initial state (no force, never moves); empty = none
+  /// Per-point micromodulus scale s_i > 0 (a stiffer or softer material; empty = all 1). Bond (i, j)
+  /// uses the harmonic mean 2 s_i s_j / (s_i + s_j): half of the bond lies in each material and the
+  /// halves act as springs in series. The surface correction aims each point at s_i times the
+  /// classical energy, so a point in the bulk of either material gets the classical modulus s_i E.
+  std::vector<double> micromodulus_scale;
   std::optional<double> critical_stretch;  ///< s0 of Eq. 10; empty = bonds never break
 };
 
@@ -43,8 +48,8 @@ template <int Dim>
 class Body {
  public:
   /// Throws Error(input) naming the bad field: sizes that disagree, non-positive spacing,
-  /// horizon, micromodulus, density or volume, E <= 0 with the surface correction on, a
-  /// point with no bond.
+  /// horizon, micromodulus, micromodulus scale, density or volume, E <= 0 with the surface
+  /// correction on, a point with no bond.
   explicit Body(const BodySetup<Dim>& setup);
 
   [[nodiscard]] int size() const noexcept { return static_cast<int>(points_.size()); }
@@ -106,7 +111,7 @@ class Body {
  private:
   template <bool Breakable>
   void forces_impl(const Dofs& u, Dofs& f) const;
-  void apply_surface_correction(double youngs_modulus, double strain);
+  void apply_surface_correction(double youngs_modulus, double strain, const std::vector<double>& scale);
 
   Points<Dim> points_;
   std::vector<double> volumes_;
