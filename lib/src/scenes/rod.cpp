@@ -65,6 +65,28 @@ RodVibration RodScene::analytic() const {
   return {length(), initial_strain, std::sqrt(youngs_modulus / density)};
 }
 
+FemBarSetup RodScene::fem_setup(FemMass mass) const {
+  validate();
+  FemBarSetup s;
+  s.nodes.push_back(0.0);
+  for (const auto& x : real_points()) s.nodes.push_back(x[0]);
+  s.nodes.push_back(length());
+  s.fixed.assign(s.nodes.size(), 0);
+  s.fixed[0] = 1;
+  s.youngs_modulus = youngs_modulus;
+  s.density = density;
+  s.area = area();
+  s.mass = mass;
+  return s;
+}
+
+Dofs RodScene::fem_initial_displacement() const {
+  const FemBarSetup s = fem_setup(FemMass::lumped);
+  Dofs u(static_cast<Eigen::Index>(s.nodes.size()));
+  for (std::size_t i = 0; i < s.nodes.size(); ++i) u[static_cast<Eigen::Index>(i)] = initial_strain * s.nodes[i];
+  return u;
+}
+
 double RodScene::book_time_step() const {
   return 0.8 * std::sqrt(2.0 * density * dx / (2.0 * horizon() * area() * micromodulus()));
 }

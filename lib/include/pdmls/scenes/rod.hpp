@@ -5,6 +5,7 @@
 /// rod study, the CVODE reference, the stability and error-budget studies and the benchmarks.
 
 #include "pdmls/analytic/rod.hpp"
+#include "pdmls/fem/bar.hpp"
 #include "pdmls/pd/body.hpp"
 
 namespace pdmls {
@@ -37,6 +38,12 @@ struct RodScene {
   /// u(x, 0) = eps0 x on the real points, 0 on the fictitious ones.
   [[nodiscard]] Dofs initial_displacement() const;
   [[nodiscard]] RodVibration analytic() const;
+  /// The classical counterpart on the same nodes: linear finite elements with node 0 at x = 0
+  /// (fixed), nodes 1..points at the real PD points, node points + 1 at x = L (free); the end
+  /// elements are dx/2 long. Cross-section A = dx^2.
+  [[nodiscard]] FemBarSetup fem_setup(FemMass mass) const;
+  /// u(x, 0) = eps0 x on the FEM nodes.
+  [[nodiscard]] Dofs fem_initial_displacement() const;
   /// The paper's time step formula, dt = 0.8 sqrt(2 rho dx / (2 delta A c)) (1.946e-7 s).
   [[nodiscard]] double book_time_step() const;
 };
