@@ -33,6 +33,11 @@ find_package(fmt REQUIRED)
 
 add_subdirectory(lib)
 
+# Before the parts: a reference program registers its own reduced self-check with add_test.
+if(PDMLS_BUILD_TESTS)
+  enable_testing()
+endif()
+
 # Every folder under studies/, tools/ and reference/ with a CMakeLists.txt is one part:
 # adding a study does not touch this file.
 foreach(area studies tools reference)
@@ -46,7 +51,6 @@ foreach(area studies tools reference)
 endforeach()
 
 if(PDMLS_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(PDMLS_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)

@@ -1,6 +1,7 @@
 // CVODE behind RAII handles (pdmls_cvode target only; the core library never sees this file).
 #include "pdmls/time/cvode.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -67,6 +68,145 @@ template <class T>
 T* non_null(T* p, const char* function) {
   if (p == nullptr) fail_numerics("{} returned NULL (out of memory?)", function);
   return p;
+}
+
+// Debian 12's libsundials 6.4.1 is compiled without optimisation (-O0: N_VWSqrSumLocal_Serial keeps
+// every operand on the stack, ~10 ns per entry), and CVODE's O(N) work is all in the N_Vector
+// kernels. The N_Vector ops table is SUNDIALS' extension point for custom vectors: the hot serial
+// kernels are replaced by the same loops compiled here with optimisation, in the same order of
+// operations (the special cases of N_VLinearSum included), so results do not change.
+namespace kernels {
+inline sunindextype size(N_Vector v) { return NV_LENGTH_S(v); }
+inline double* data(N_Vector v) { return NV_DATA_S(v); }
+
+void linear_sum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
+  const double *xd = data(x), *yd = data(y);
+  double* zd = data(z);
+  const sunindextype n = size(x);
+  if (a == b) {  // SUNDIALS' VScaleSum: a (x + y)
+    for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] + yd[i]);
+  } else if (a == -b) {  // VScaleDiff: a (x - y)
+    for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] - yd[i]);
+  } else {  // every other case equals a x + b y exactly (multiplying by +-1 is exact)
+    for (sunindextype i = 0; i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
+  }
+}
+void constant(sunrealtype c, N_Vector z) { std::fill_n(data(z), size(z), c); }
+void prod(N_Vector x, N_Vector y, N_Vector z) {
+  for (sunindextype i = 0; i < size(x); ++i) data(z)[i] = data(x)[i] * data(y)[i];
+}
+void div(N_Vector x, N_Vector y, N_Vector z) {
+  for (sunindextype i = 0; i < size(x); ++i) data(z)[i] = data(x)[i] / data(y)[i];
+}
+void scale(sunrealtype c, N_Vector x, N_Vector z) {
+  const double* xd = data(x);
+  double* zd = data(z);
+  for (sunindextype i = 0; i < size(x); ++i) zd[i] = c * xd[i];
+}
+void abs(N_Vector x, N_Vector z) {
+  for (sunindextype i = 0; i < size(x); ++i) data(z)[i] = std::abs(data(x)[i]);
+}
+void inv(N_Vector x, N_Vector z) {
+  for (sunindextype i = 0; i < size(x); ++i) data(z)[i] = 1.0 / data(x)[i];
+}
+void add_const(N_Vector x, sunrealtype b, N_Vector z) {
+  for (sunindextype i = 0; i < size(x); ++i) data(z)[i] = data(x)[i] + b;
+}
+sunrealtype dot(N_Vector x, N_Vector y) {
+  double s = 0.0;
+  for (sunindextype i = 0; i < size(x); ++i) s += data(x)[i] * data(y)[i];
+  return s;
+}
+sunrealtype max_norm(N_Vector x) {
+  double m = 0.0;
+  for (sunindextype i = 0; i < size(x); ++i) m = std::max(m, std::abs(data(x)[i]));
+  return m;
+}
+sunrealtype wsqrsum(N_Vector x, N_Vector w) {
+  const double *xd = data(x), *wd = data(w);
+  double s = 0.0;
+  for (sunindextype i = 0; i < size(x); ++i) {
+    const double p = xd[i] * wd[i];
+    s += p * p;
+  }
+  return s;
+}
+sunrealtype wrms(N_Vector x, N_Vector w) { return std::sqrt(wsqrsum(x, w) / static_cast<double>(size(x))); }
+sunrealtype min(N_Vector x) {
+  double m = data(x)[0];
+  for (sunindextype i = 1; i < size(x); ++i) m = std::min(m, data(x)[i]);
+  return m;
+}
+void compare(sunrealtype c, N_Vector x, N_Vector z) {
+  for (sunindextype i = 0; i < size(x); ++i) data(z)[i] = std::abs(data(x)[i]) >= c ? 1.0 : 0.0;
+}
+sunbooleantype inv_test(N_Vector x, N_Vector z) {
+  sunbooleantype ok = SUNTRUE;
+  for (sunindextype i = 0; i < size(x); ++i) {
+    if (data(x)[i] == 0.0)
+      ok = SUNFALSE;
+    else
+      data(z)[i] = 1.0 / data(x)[i];
+  }
+  return ok;
+}
+int linear_combination(int nvec, sunrealtype* c, N_Vector* X, N_Vector z) {
+  const sunindextype n = size(z);
+  double* zd = data(z);
+  if (nvec == 1) {
+    scale(c[0], X[0], z);
+    return 0;
+  }
+  if (nvec == 2) {
+    linear_sum(c[0], X[0], c[1], X[1], z);
+    return 0;
+  }
+  if (X[0] != z) {
+    for (sunindextype j = 0; j < n; ++j) zd[j] = c[0] * data(X[0])[j];
+  } else if (c[0] != 1.0) {
+    for (sunindextype j = 0; j < n; ++j) zd[j] *= c[0];
+  }
+  for (int i = 1; i < nvec; ++i) {
+    const double* xd = data(X[i]);
+    for (sunindextype j = 0; j < n; ++j) zd[j] += c[i] * xd[j];
+  }
+  return 0;
+}
+int scale_add_multi(int nvec, sunrealtype* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
+  if (nvec == 1) {
+    linear_sum(a[0], x, 1.0, Y[0], Z[0]);
+    return 0;
+  }
+  const double* xd = data(x);
+  for (int i = 0; i < nvec; ++i) {
+    const double* yd = data(Y[i]);
+    double* zd = data(Z[i]);
+    for (sunindextype j = 0; j < size(x); ++j) zd[j] = Y == Z ? yd[j] + a[i] * xd[j] : a[i] * xd[j] + yd[j];
+  }
+  return 0;
+}
+}  // namespace kernels
+
+N_Vector with_fast_kernels(N_Vector v) {
+  N_Vector_Ops ops = v->ops;
+  ops->nvlinearsum = kernels::linear_sum;
+  ops->nvconst = kernels::constant;
+  ops->nvprod = kernels::prod;
+  ops->nvdiv = kernels::div;
+  ops->nvscale = kernels::scale;
+  ops->nvabs = kernels::abs;
+  ops->nvinv = kernels::inv;
+  ops->nvaddconst = kernels::add_const;
+  ops->nvdotprod = kernels::dot;
+  ops->nvmaxnorm = kernels::max_norm;
+  ops->nvwrmsnorm = kernels::wrms;
+  ops->nvwsqrsumlocal = kernels::wsqrsum;
+  ops->nvmin = kernels::min;
+  ops->nvcompare = kernels::compare;
+  ops->nvinvtest = kernels::inv_test;
+  ops->nvlinearcombination = kernels::linear_combination;
+  ops->nvscaleaddmulti = kernels::scale_add_multi;
+  return v;
 }
 
 Eigen::Index bandwidth(const Eigen::SparseMatrix<double>& m) {
@@ -197,8 +337,8 @@ CvodeDynamics::CvodeDynamics(Eigen::Index dofs, double density, Forces forces, c
   SUNContext ctx = nullptr;
   m.check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
   m.context.reset(non_null(ctx, "SUNContext_Create"));
-  m.y.reset(non_null(N_VNew_Serial(size, ctx), "N_VNew_Serial"));
-  m.atol.reset(non_null(N_VNew_Serial(size, ctx), "N_VNew_Serial"));
+  m.y.reset(with_fast_kernels(non_null(N_VNew_Serial(size, ctx), "N_VNew_Serial")));
+  m.atol.reset(with_fast_kernels(non_null(N_VNew_Serial(size, ctx), "N_VNew_Serial")));
   double* a = N_VGetArrayPointer(m.atol.get());
   for (Eigen::Index k = 0; k < dofs; ++k) {
     a[2 * k] = o.atol_displacement;
@@ -280,6 +420,23 @@ void CvodeDynamics::advance(double t_out, Dofs& u, Dofs& v) {
     u[k] = y[2 * k];
     v[k] = y[2 * k + 1];
   }
+}
+
+Eigen::MatrixXd CvodeDynamics::history(const Dofs& u0, const Dofs& v0, double dt_out, long outputs,
+                                       const std::vector<Eigen::Index>& dofs) {
+  require(dt_out > 0.0 && std::isfinite(dt_out), "CvodeDynamics::history: output interval must be positive, got {}",
+          dt_out);
+  require(outputs >= 0, "CvodeDynamics::history: number of outputs must be >= 0, got {}", outputs);
+  for (Eigen::Index d : dofs)
+    require(d >= 0 && d < impl_->n, "CvodeDynamics::history: DOF {} outside [0, {})", d, impl_->n);
+  init(u0, v0, 0.0);
+  Eigen::MatrixXd h(outputs + 1, static_cast<Eigen::Index>(dofs.size()));
+  Dofs u = u0, v = v0;
+  for (long k = 0; k <= outputs; ++k) {
+    if (k > 0) advance(static_cast<double>(k) * dt_out, u, v);
+    for (std::size_t c = 0; c < dofs.size(); ++c) h(k, static_cast<Eigen::Index>(c)) = u[dofs[c]];
+  }
+  return h;
 }
 
 CvodeStats CvodeDynamics::stats() const {

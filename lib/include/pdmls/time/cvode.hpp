@@ -15,6 +15,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <Eigen/SparseCore>
 
@@ -92,6 +93,10 @@ class CvodeDynamics {
   /// interpolant (CV_NORMAL). A failing call, or a force function that throws or returns a
   /// non-finite value, throws Error(numerics) naming the function, the flag and t.
   void advance(double t_out, Dofs& u, Dofs& v);
+
+  /// init(u0, v0, 0), then u at `dofs` (columns) at t_k = k dt_out, k = 0..outputs (rows).
+  [[nodiscard]] Eigen::MatrixXd history(const Dofs& u0, const Dofs& v0, double dt_out, long outputs,
+                                        const std::vector<Eigen::Index>& dofs);
 
   [[nodiscard]] CvodeStats stats() const;
   /// CVodePrintAllStats: a table (csv = false) or one CSV line of name,value pairs.

@@ -9,6 +9,7 @@
 #include <concepts>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "pdmls/core/error.hpp"
 #include "pdmls/core/types.hpp"
@@ -122,6 +123,30 @@ DynamicsStats integrate(const Model& model, Dofs& u, Dofs& v, const DynamicsOpti
     stats.steps = step;
   }
   return stats;
+}
+
+/// A nodal history: u at chosen DOFs (columns) at steps 0, every, 2 every, ... (rows).
+struct RecordedHistory {
+  Eigen::MatrixXd u;
+  DynamicsStats stats;
+};
+
+/// integrate() that keeps u at `dofs` every `every` steps (so runs at dt / 2^k record at the same
+/// times as a run at dt). Throws Error(input) if steps is not a multiple of every or a DOF is out of range.
+template <DynamicModel Model>
+RecordedHistory integrate_recording(const Model& model, Dofs& u, Dofs& v, const DynamicsOptions& opt,
+                                    const std::vector<Eigen::Index>& dofs, long every = 1) {
+  require(every > 0 && opt.steps % every == 0, "integrate_recording: {} steps are not a multiple of {}", opt.steps,
+          every);
+  for (Eigen::Index d : dofs)
+    require(d >= 0 && d < model.dofs(), "integrate_recording: DOF {} outside [0, {})", d, model.dofs());
+  RecordedHistory h;
+  h.u.resize(opt.steps / every + 1, static_cast<Eigen::Index>(dofs.size()));
+  h.stats = integrate(model, u, v, opt, [&](long step, double, const Dofs& uu, const Dofs&) {
+    if (step % every != 0) return;
+    for (std::size_t c = 0; c < dofs.size(); ++c) h.u(step / every, static_cast<Eigen::Index>(c)) = uu[dofs[c]];
+  });
+  return h;
 }
 
 }  // namespace pdmls

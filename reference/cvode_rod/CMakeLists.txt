@@ -1,0 +1,7 @@
+add_executable(cvode_rod main.cpp)
+target_link_libraries(cvode_rod PRIVATE pdmls_cvode)
+if(PDMLS_BUILD_TESTS)
+  # A reduced rod (0.1 m, 2000 outputs, Verlet check over 500) with the full self-check: modal agreement and Verlet's order.
+  add_test(NAME cvode_rod_self_check
+           COMMAND cvode_rod --points 100 --steps 2000 --check-steps 500 --verlet-levels 8 --probes 0.05 --out ${CMAKE_CURRENT_BINARY_DIR}/ctest_out)
+endif()
