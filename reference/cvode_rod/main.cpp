@@ -10,7 +10,7 @@
 // is the choice for stiff variants.
 //
 // Self-check (sets the exit code: 0 pass, 3 fail):
-//   1. CVODE against the exact modal solution of the linear semi-discrete system (pd/modes.hpp,
+//   1. CVODE against the exact modal solution of the linear semi-discrete system (time/modal.hpp,
 //      a dense eigendecomposition, independent of any time stepping): max |difference| over the
 //      recorded nodes and outputs below 1e-9 of the amplitude eps0 L;
 //   2. velocity Verlet at dt, dt/2, ..., dt/64 against CVODE over the first --check-steps outputs
@@ -30,18 +30,18 @@
 //   stats.txt        CVodePrintAllStats (also printed)
 
 #include <cmath>
-#include <set>
 
 #include <fmt/format.h>
 
+#include "pdmls/core/error.hpp"
 #include "pdmls/core/timer.hpp"
 #include "pdmls/io/cli.hpp"
 #include "pdmls/io/output_files.hpp"
-#include "pdmls/pd/modes.hpp"
 #include "pdmls/pd/stiffness.hpp"
 #include "pdmls/scenes/rod.hpp"
 #include "pdmls/time/cvode.hpp"
 #include "pdmls/time/explicit_dynamics.hpp"
+#include "pdmls/time/modal.hpp"
 
 using namespace pdmls;
 
@@ -83,15 +83,9 @@ void CvodeRod::setup() {
   const RodScene& r = p_.rod;
   require(p_.steps > 0 && p_.sample_every > 0 && p_.steps % p_.sample_every == 0,
           "--steps {} must be a positive multiple of --sample-every {}", p_.steps, p_.sample_every);
-  std::set<Eigen::Index> picked;
-  for (double x : p_.probes) {
-    require(x >= 0.0 && x <= r.length(), "--probes: x = {} m lies outside the rod [0, {}] m", x, r.length());
-    for (int j = 0; j < r.points; ++j)
-      if (std::abs((j + 0.5) * r.dx - x) <= p_.radius_factor * r.horizon()) picked.insert(r.first_real() + j);
-  }
-  require(!picked.empty(), "--radius-factor {}: no node within R of the probes", p_.radius_factor);
+  for (int j : r.real_points_near(p_.probes, p_.radius_factor * r.horizon())) dofs_.push_back(r.first_real() + j);
+  require(!dofs_.empty(), "--radius-factor {}: no node within R of the probes", p_.radius_factor);
   p_.check_steps = std::min(p_.check_steps, p_.steps);
-  dofs_.assign(picked.begin(), picked.end());
   p_.cvode.method = parse_cvode_method(p_.method);
 }
 
@@ -106,9 +100,8 @@ void CvodeRod::run() {
   fmt::print("CVODE {} rtol={:g} atol={:g} m, {:g} m/s: {} outputs of {:g} s in {:.2f} s\n{}", p_.method,
              p_.cvode.rtol, p_.cvode.atol_displacement, p_.cvode.atol_velocity, p_.steps, p_.dt, wall_s_, stats_);
 
-  const ModalSolution exact = LinearModes<1>(body_).solution(u0, v0, dofs_);
-  for (long k = 0; k <= p_.steps; ++k)
-    modal_diff_ = std::max(modal_diff_, (cvode_.row(k).transpose() - exact.at(k * p_.dt)).cwiseAbs().maxCoeff());
+  const Eigen::MatrixXd exact = ModalDynamics(linear_system(body_)).solution(u0, v0, dofs_).history(p_.dt, p_.steps);
+  modal_diff_ = (cvode_ - exact).cwiseAbs().maxCoeff();
 
   for (int level = 0; level < p_.verlet_levels; ++level) {
     const long refine = 1L << level;
@@ -202,6 +195,8 @@ int main(int argc, char** argv) {
     CvodeRod program(p);
     program.setup();
     program.run();
-    program.output_results(provenance(*app, "cvode_rod"));
+    Provenance prov = provenance(*app, "cvode_rod");
+    prov.notes.push_back("made by: " + command_line(argc, argv));
+    program.output_results(prov);
   });
 }

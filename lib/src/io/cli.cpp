@@ -53,6 +53,12 @@ Provenance provenance(const CLI::App& app, const std::string& study) {
   return p;
 }
 
+std::string command_line(int argc, char** argv) {
+  std::string s;
+  for (int i = 0; i < argc; ++i) s += (i ? " " : "") + std::string(argv[i]);
+  return s;
+}
+
 std::string options_line(const CLI::App& app) {
   std::string s = "options:";
   for (const auto& [k, v] : option_pairs(app)) s += " " + k + "=" + v;

@@ -35,6 +35,26 @@ Eigen::SparseMatrix<double> tangent_stiffness(const Body<Dim>& body, const Dofs&
   return K;
 }
 
+template <int Dim>
+LinearSystem linear_system(const Body<Dim>& body) {
+  require(body.body_force().isZero(0.0), "linear_system: the body has a body force; the system describes free vibration");
+  LinearSystem sys;
+  Eigen::VectorXd volume(body.dofs());
+  for (int i = 0; i < body.size(); ++i) {
+    volume.template segment<Dim>(Dim * i).setConstant(body.volumes()[i]);
+    if (!body.is_fixed(i))
+      for (int d = 0; d < Dim; ++d) sys.free_dofs.push_back(Dim * i + d);
+  }
+  sys.stiffness = -(volume.asDiagonal() * linear_stiffness(body));
+  sys.mass = Eigen::SparseMatrix<double>(body.dofs(), body.dofs());
+  sys.mass.reserve(Eigen::VectorXi::Constant(body.dofs(), 1));
+  for (Eigen::Index k = 0; k < body.dofs(); ++k) sys.mass.insert(k, k) = body.density() * volume[k];
+  return sys;
+}
+
+template LinearSystem linear_system<1>(const Body<1>&);
+template LinearSystem linear_system<2>(const Body<2>&);
+template LinearSystem linear_system<3>(const Body<3>&);
 template Eigen::SparseMatrix<double> tangent_stiffness<1>(const Body<1>&, const Dofs&);
 template Eigen::SparseMatrix<double> tangent_stiffness<2>(const Body<2>&, const Dofs&);
 template Eigen::SparseMatrix<double> tangent_stiffness<3>(const Body<3>&, const Dofs&);

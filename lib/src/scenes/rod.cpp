@@ -1,5 +1,6 @@
 #include "pdmls/scenes/rod.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "pdmls/core/error.hpp"
@@ -51,6 +52,18 @@ Points<1> RodScene::real_points() const {
   validate();
   Points<1> all = all_points(*this);
   return {all.begin() + fictitious, all.end()};
+}
+
+std::vector<int> RodScene::real_points_near(const std::vector<double>& probes, double radius) const {
+  validate();
+  std::vector<int> near;
+  for (double x : probes) require(x >= 0.0 && x <= length(), "--probes: x = {} m lies outside the rod [0, {}] m", x, length());
+  for (int j = 0; j < points; ++j) {
+    const double xj = (j + 0.5) * dx;
+    if (std::any_of(probes.begin(), probes.end(), [&](double x) { return std::abs(xj - x) <= radius; }))
+      near.push_back(j);
+  }
+  return near;
 }
 
 Dofs RodScene::initial_displacement() const {

@@ -10,6 +10,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
+#include "pdmls/core/linear_system.hpp"
 #include "pdmls/core/types.hpp"
 
 namespace pdmls {
@@ -52,6 +53,9 @@ class FemBar {
   /// d forces / d u = -rho M^-1 K (free rows; fixed rows 0). Lumped mass only: with the consistent
   /// mass it is dense, and this throws Error(input).
   [[nodiscard]] Eigen::SparseMatrix<double> force_jacobian() const;
+
+  /// M u'' + K u = 0 with the free nodes (for the exact modal solution).
+  [[nodiscard]] LinearSystem linear_system() const { return {stiffness_, mass_matrix_, free_}; }
 
   /// 1/2 v^T M v [J].
   [[nodiscard]] double kinetic_energy(const Dofs& v) const;

@@ -27,6 +27,9 @@ CLI::Option* add_switch(CLI::App& app, const std::string& names, bool& value, co
 /// key=value (defaults included).
 [[nodiscard]] Provenance provenance(const CLI::App& app, const std::string& study);
 
+/// The command as typed ("build/bin/x --a 1 ..."), for a reference file's "made by:" line.
+[[nodiscard]] std::string command_line(int argc, char** argv);
+
 /// One line "options: key=value ..." for the human summary on stdout.
 [[nodiscard]] std::string options_line(const CLI::App& app);
 

@@ -4,6 +4,7 @@
 
 #include <Eigen/SparseCore>
 
+#include "pdmls/core/linear_system.hpp"
 #include "pdmls/pd/body.hpp"
 
 namespace pdmls {
@@ -22,5 +23,12 @@ template <int Dim>
 [[nodiscard]] Eigen::SparseMatrix<double> linear_stiffness(const Body<Dim>& body) {
   return tangent_stiffness(body, Dofs::Zero(body.dofs()));
 }
+
+/// Small vibrations about u = 0 in force units, M u'' + K u = 0: K = -V linear_stiffness (V_i
+/// times the force density; symmetric, since every bond stiffness carries the partner's volume),
+/// M = rho V (diagonal), the DOFs of the free points. Throws Error(input) if the body has a body
+/// force (the system describes free vibration only).
+template <int Dim>
+[[nodiscard]] LinearSystem linear_system(const Body<Dim>& body);
 
 }  // namespace pdmls

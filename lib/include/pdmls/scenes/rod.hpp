@@ -35,6 +35,9 @@ struct RodScene {
   [[nodiscard]] Body<1> body() const { return Body<1>(setup()); }
   /// The real points only (what the fits use).
   [[nodiscard]] Points<1> real_points() const;
+  /// Indices (into real_points(), ascending) of the real points within `radius` of any probe;
+  /// throws Error(input) for a probe outside [0, L].
+  [[nodiscard]] std::vector<int> real_points_near(const std::vector<double>& probes, double radius) const;
   /// u(x, 0) = eps0 x on the real points, 0 on the fictitious ones.
   [[nodiscard]] Dofs initial_displacement() const;
   [[nodiscard]] RodVibration analytic() const;
