@@ -12,7 +12,8 @@
 // Self-check (sets the exit code: 0 pass, 3 fail):
 //   1. CVODE against the exact modal solution of the linear semi-discrete system (time/modal.hpp,
 //      a dense eigendecomposition, independent of any time stepping): max |difference| over the
-//      recorded nodes and outputs below 1e-9 of the amplitude eps0 L;
+//      recorded nodes and outputs below 1e-8 of the amplitude eps0 L (measured 4.8e-13 m = 5e-10:
+//      the eigensolver's absolute error eps ||K/M|| shifts the slowest modes' phases by ~1e-9 rad);
 //   2. velocity Verlet at dt, dt/2, ..., dt/64 against CVODE over the first --check-steps outputs
 //      (2500 = 0.49 ms, 2.5 rod transits): the max difference falls at second order (observed order
 //      of the finest pair in [1.9, 2.1]) and stays 100x above CVODE's own error. The coarse steps
@@ -152,11 +153,11 @@ void CvodeRod::output_results(const Provenance& provenance) const {
 
   const double amplitude = std::abs(p_.rod.initial_strain) * p_.rod.length();
   const double order = dts_.size() >= 2 ? std::log2(max_diff_[dts_.size() - 2] / max_diff_.back()) : 0.0;
-  const bool modal_ok = modal_diff_ <= 1e-9 * amplitude;
+  const bool modal_ok = modal_diff_ <= 1e-8 * amplitude;
   const bool order_ok = dts_.size() >= 2 && order >= 1.9 && order <= 2.1 && max_diff_.back() >= 100.0 * modal_diff_;
-  fmt::print("self-check: |CVODE - modal| = {:.3e} m <= 1e-9 eps0 L = {:.3e} m: {}; Verlet order {:.3f} in [1.9, 2.1] "
+  fmt::print("self-check: |CVODE - modal| = {:.3e} m <= 1e-8 eps0 L = {:.3e} m: {}; Verlet order {:.3f} in [1.9, 2.1] "
              "and finest difference {:.3e} m >= 100 x CVODE error: {}\n",
-             modal_diff_, 1e-9 * amplitude, modal_ok ? "PASS" : "FAIL", order, max_diff_.back(),
+             modal_diff_, 1e-8 * amplitude, modal_ok ? "PASS" : "FAIL", order, max_diff_.back(),
              order_ok ? "PASS" : "FAIL");
   if (!modal_ok || !order_ok) fail_numerics("cvode_rod self-check failed (see above)");
 }

@@ -24,14 +24,14 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <optional>
 
 #include <fmt/format.h>
 
 #include "pdmls/core/timer.hpp"
-#include "pdmls/fit/least_squares.hpp"
-#include "pdmls/fit/mls.hpp"
+#include "pdmls/fit/nodal_weights.hpp"
 #include "pdmls/io/cli.hpp"
 #include "pdmls/io/output_files.hpp"
 #include "pdmls/scenes/rod.hpp"
@@ -139,36 +139,28 @@ void RodVibrationStudy::setup() {
 }
 
 ProbeFit RodVibrationStudy::fit_nearest(double x) const {
-  const int j = std::clamp(static_cast<int>(std::lround(x / scene_.dx - 0.5)), 0, scene_.points - 1);
-  return {"nearest_node", "-", {j}, Eigen::VectorXd::Ones(1), 1};
+  const NodalWeights w = nearest_node_weights(nodes_, Vec<1>(x));
+  return {"nearest_node", "-", w.node, w.weight, w.nodes};
 }
 
 ProbeFit RodVibrationStudy::fit_mls(double x) const {
-  ShapeFunctions<1> sf;
-  mls_->shape_functions(Vec<1>(x), sf);
-  if (sf.status != FitStatus::ok)  // a radius too small for the basis is a bad option, not bad luck
+  const NodalWeights w = mls_weights(*mls_, Vec<1>(x));
+  if (w.status != FitStatus::ok)  // a radius too small for the basis is a bad option, not bad luck
     fail_input("--radius-factor {}: MLS at probe x = {} m is {} ({} nodes with weight for {} basis terms, "
                "condition {:.3g})",
-               p_.radius_factor, x, to_string(sf.status), sf.neighbours, mls_->basis().size(), sf.condition);
-  return {"mls", "cholesky", sf.index, sf.phi, sf.neighbours, sf.condition};
+               p_.radius_factor, x, to_string(w.status), w.nodes, mls_->basis().size(), w.condition);
+  return {"mls", "cholesky", w.node, w.weight, w.nodes, w.condition};
 }
 
 ProbeFit RodVibrationStudy::fit_ls(double x, LsSolver solver) const {
-  std::vector<int> window;
-  Points<1> pts;
-  for (int j = 0; j < static_cast<int>(nodes_.size()); ++j)
-    if (p_.ls_window == "all" || std::abs(nodes_[j][0] - x) <= p_.radius_factor * scene_.horizon()) {
-      window.push_back(j);
-      pts.push_back(nodes_[j]);
-    }
+  const double radius =
+      p_.ls_window == "all" ? std::numeric_limits<double>::infinity() : p_.radius_factor * scene_.horizon();
+  const std::vector<int> window = window_nodes(nodes_, Vec<1>(x), radius);
   require(static_cast<int>(window.size()) > p_.ls_degree,
           "--ls-degree {} with --radius-factor {}: the LS window at x = {} m holds {} nodes, the fit needs {}",
           p_.ls_degree, p_.radius_factor, x, window.size(), p_.ls_degree + 1);
-  const LeastSquaresFit<1> ls(pts, p_.ls_degree, solver);
-  ProbeFit f{"ls", to_string(solver), window, Eigen::VectorXd(), static_cast<long>(window.size()), ls.condition(),
-             to_string(ls.status())};
-  if (ls.status() == FitStatus::ok) f.w = ls.shape_functions(Vec<1>(x));
-  return f;
+  const NodalWeights w = least_squares_weights(nodes_, window, Vec<1>(x), p_.ls_degree, solver);
+  return {"ls", to_string(solver), w.node, w.weight, w.nodes, w.condition, to_string(w.status)};
 }
 
 // 2. Integrate the PD rod, keeping the nodal histories the fits need (and the analytic values
