@@ -54,4 +54,13 @@ double RodVibration::velocity(double x, double t) const {
          (extended_slope(x + ct, length, initial_strain) - extended_slope(x - ct, length, initial_strain));
 }
 
+Eigen::MatrixXd RodVibration::history(const std::vector<double>& x, double dt, long outputs) const {
+  require(dt > 0.0 && outputs >= 0, "RodVibration::history: dt = {} s and {} outputs", dt, outputs);
+  Eigen::MatrixXd h(outputs + 1, static_cast<Eigen::Index>(x.size()));
+  for (long k = 0; k <= outputs; ++k)
+    for (std::size_t c = 0; c < x.size(); ++c)
+      h(k, static_cast<Eigen::Index>(c)) = displacement(x[c], static_cast<double>(k) * dt);
+  return h;
+}
+
 }  // namespace pdmls

@@ -48,6 +48,16 @@ TEST(RodVibration, VelocityIsTheTimeDerivative) {
     }
 }
 
+TEST(RodVibration, HistoryIsTheDisplacementAtEachOutput) {
+  const auto rod = paper_rod();
+  const Eigen::MatrixXd h = rod.history({0.25, 0.4995}, 1.95e-7, 300);
+  ASSERT_EQ(h.rows(), 301);
+  ASSERT_EQ(h.cols(), 2);
+  EXPECT_EQ(h(0, 1), rod.displacement(0.4995, 0.0));
+  EXPECT_EQ(h(300, 0), rod.displacement(0.25, 300 * 1.95e-7));
+  EXPECT_THROW((void)rod.history({0.5}, 0.0, 10), Error);
+}
+
 TEST(RodVibration, RejectsBadArguments) {
   auto rod = paper_rod();
   EXPECT_THROW((void)rod.series(0.5, 0.0, 0), Error);

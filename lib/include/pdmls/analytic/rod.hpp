@@ -3,6 +3,10 @@
 /// Longitudinal vibration of a rod fixed at x = 0 and free at x = L, released from the
 /// uniform strain u(x, 0) = eps0 x at rest (paper Eq. 30; Madenci & Oterkus Sec. 8.1).
 
+#include <vector>
+
+#include <Eigen/Core>
+
 namespace pdmls {
 
 struct RodVibration {
@@ -20,6 +24,8 @@ struct RodVibration {
   [[nodiscard]] double displacement(double x, double t) const;
   /// du/dt in closed form.
   [[nodiscard]] double velocity(double x, double t) const;
+  /// displacement() at the points `x` (columns) at t = k dt, k = 0..outputs (rows).
+  [[nodiscard]] Eigen::MatrixXd history(const std::vector<double>& x, double dt, long outputs) const;
 };
 
 }  // namespace pdmls

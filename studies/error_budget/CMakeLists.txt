@@ -1,0 +1,2 @@
+add_executable(error_budget main.cpp)
+target_link_libraries(error_budget PRIVATE pdmls_cvode)

@@ -1,0 +1,418 @@
+// Error budget: how much of the rod's error is the PD model, the time stepping and the fit.
+//
+// The paper (Sec. 4.2, Figs. 4-5) compares its fits with the analytic solution and with ANSYS, but
+// never splits the error. Every fit here is linear in the nodal values (fit/nodal_weights.hpp), so
+// applying it to different nodal fields splits the error at a probe exactly:
+//   model_space     fit(exact-in-time nodal values) - u(probe)    the PD model and its discretisation
+//   model_nodal     fit(exact-in-time - analytic nodal values)    the same error at the nodes, carried by the fit
+//   reconstruction  fit(analytic nodal values) - u(probe)         the fit alone
+//   time_verlet     fit(Verlet nodal values) - fit(exact-in-time) the time integration (and time_euler)
+//   total           fit(Verlet nodal values) - u(probe)           what rod_vibration reports
+// with model_space = model_nodal + reconstruction and total = model_space + time_verlet as vectors.
+// The same for the classical rod (linear FEM on the same nodes, lumped and consistent mass).
+// "Exact in time": CVODE Adams at rtol 1e-10 for the PD rod, cross-checked against the modal
+// solution (time/modal.hpp); the modal solution for the FEM rods and the dx sweep, where Adams
+// would take minutes (its step is bound to ~0.15/omega_max and the FEM's omega_max is 2-3.5 times
+// the PD's); reference/data/cvode_fem_rod holds the CVODE FEM histories that confirm it.
+//
+// Sample runs:
+//   build/bin/error_budget
+//   build/bin/error_budget --steps 2500 --dx-levels 3 --out /tmp/budget
+//
+// Outputs (folder --out, default reports/data/error_budget):
+//   budget.csv   discretisation,probe_x_m,method,part,dt_s,rms_err_m,max_abs_err_m (errors over all steps)
+//   history.csv  time_s, per probe X: X_analytic_m, X_pd_mls_m (Verlet, = rod_vibration), X_pd_exact_mls_m,
+//                X_fem_lumped_mls_m, X_fem_consistent_mls_m (exact in time): Fig. 5 with the classical curve
+//   scaling.csv  sweep,discretisation,method,probe_x_m,part,dx_m,dt_s,degree,rms_err_m,max_abs_err_m,
+//                ratio_to_previous,observed_order (observed_order = log2 ratio for dx and dt halved)
+
+#include <cmath>
+#include <array>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "pdmls/core/timer.hpp"
+#include "pdmls/fit/nodal_weights.hpp"
+#include "pdmls/io/cli.hpp"
+#include "pdmls/io/output_files.hpp"
+#include "pdmls/pd/stiffness.hpp"
+#include "pdmls/scenes/rod.hpp"
+#include "pdmls/time/cvode.hpp"
+#include "pdmls/time/explicit_dynamics.hpp"
+#include "pdmls/time/modal.hpp"
+
+using namespace pdmls;
+
+namespace {
+
+struct Params {
+  RodScene rod;
+  double dt = 1.95e-7;  // [s], rod_vibration's step
+  long steps = 25000;
+  std::vector<double> probes{0.4991, 0.4995, 0.4997};
+  int mls_degree = 2;
+  std::string weight = "cubic-spline";
+  double radius_factor = 1.0;
+  int ls_degree = 2;
+  std::string ls_solver = "normal-equations";
+  CvodeOptions cvode{CvodeMethod::adams, 1e-10, 5e-14, 5e-10};
+  long scaling_steps = 2500;  // outputs of the dt sweep
+  int dx_levels = 3;          // dx = 4, 2, 1 mm (the scene's dx times 4 / 2^k; 4 levels add 0.5 mm, +10 s)
+  int dt_levels = 6;          // dt / 2^k, k < dt_levels
+  std::string out = "reports/data/error_budget";
+};
+
+struct ErrorStats {
+  double rms = 0.0, max = 0.0;
+};
+ErrorStats stats(const Eigen::VectorXd& e) { return {std::sqrt(e.squaredNorm() / e.size()), e.cwiseAbs().maxCoeff()}; }
+
+// The nearest node, LS and MLS fits (rod_vibration's settings) at every probe, on one rod's real nodes.
+struct ProbeFits {
+  std::vector<std::array<NodalWeights, 3>> fits;  // per probe: nearest_node, ls, mls
+  std::vector<int> nodes;                         // real nodes any fit uses, ascending
+  std::map<int, Eigen::Index> column;             // node -> column in a recorded history
+  [[nodiscard]] Eigen::VectorXd apply(const Eigen::MatrixXd& h, const NodalWeights& w) const {
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(h.rows());
+    for (std::size_t k = 0; k < w.node.size(); ++k) v += w.weight[static_cast<Eigen::Index>(k)] * h.col(column.at(w.node[k]));
+    return v;
+  }
+};
+constexpr std::array<const char*, 3> kMethods{"nearest_node", "ls", "mls"};
+
+class ErrorBudgetStudy {
+ public:
+  explicit ErrorBudgetStudy(const Params& p) : p_(p), budget_(budget_columns()), scaling_(scaling_columns()) {}
+  void setup();
+  void run();
+  void output_results(const Provenance& provenance);
+
+ private:
+  static std::vector<std::string> budget_columns() {
+    return {"discretisation", "probe_x_m", "method", "part", "dt_s", "rms_err_m", "max_abs_err_m"};
+  }
+  static std::vector<std::string> scaling_columns() {
+    return {"sweep", "discretisation", "method", "probe_x_m", "part", "dx_m", "dt_s", "degree",
+            "rms_err_m", "max_abs_err_m", "ratio_to_previous", "observed_order"};
+  }
+  [[nodiscard]] ProbeFits make_fits(const RodScene& rod, int mls_degree, int ls_degree, LsSolver solver) const;
+  [[nodiscard]] Eigen::MatrixXd analytic_nodes(const RodScene& rod, const ProbeFits& f, long outputs) const;
+  [[nodiscard]] Eigen::VectorXd analytic_probe(const RodScene& rod, double x, long outputs) const;
+  void budget_rows(const std::string& disc, const Eigen::MatrixXd& exact_in_time, const Eigen::MatrixXd& verlet,
+                   const Eigen::MatrixXd& euler, double dt);
+  void dx_sweep();
+  void dt_sweep(const Body<1>& body, const Eigen::MatrixXd& exact_in_time);
+  void degree_sweep();
+  void scaling_row(const std::string& sweep, const std::string& disc, const std::string& method, double x,
+                   const std::string& part, double dx, double dt, std::optional<double> degree, ErrorStats e,
+                   std::optional<ErrorStats> previous, bool halving);
+
+  Params p_;
+  ProbeFits fits_;
+  Eigen::MatrixXd analytic_;  // analytic nodal history at fits_.nodes
+  CsvTable budget_, scaling_;
+  std::vector<std::string> notes_;
+  double modal_diff_ = 0.0;
+  std::map<std::string, std::vector<double>> finest_order_;  // "sweep/discretisation/part" -> per probe
+  std::vector<std::pair<double, double>> pd_recon_model_;     // MLS: (reconstruction, model_space) RMS per probe
+  std::vector<std::pair<std::string, Eigen::VectorXd>> history_;  // MLS fits over time, per probe
+};
+
+ProbeFits ErrorBudgetStudy::make_fits(const RodScene& rod, int mls_degree, int ls_degree, LsSolver solver) const {
+  const Points<1> nodes = rod.real_points();
+  MlsOptions o;
+  o.degree = mls_degree;
+  o.weight = Weight::parse(p_.weight);
+  o.radius = p_.radius_factor * rod.horizon();
+  const Mls<1> mls(nodes, o);
+  ProbeFits f;
+  std::set<int> used;
+  for (double x : p_.probes) {
+    const Vec<1> px(x);
+    const auto window = window_nodes(nodes, px, o.radius);
+    f.fits.push_back({nearest_node_weights(nodes, px), least_squares_weights(nodes, window, px, ls_degree, solver),
+                      mls_weights(mls, px)});
+    for (const auto& w : f.fits.back()) {
+      if (w.status != FitStatus::ok)
+        fail_numerics("fit at x = {} m is {} (condition {:.3g}): change the fit options", x, to_string(w.status),
+                      w.condition);
+      used.insert(w.node.begin(), w.node.end());
+    }
+  }
+  f.nodes.assign(used.begin(), used.end());
+  for (std::size_t c = 0; c < f.nodes.size(); ++c) f.column[f.nodes[c]] = static_cast<Eigen::Index>(c);
+  return f;
+}
+
+Eigen::MatrixXd ErrorBudgetStudy::analytic_nodes(const RodScene& rod, const ProbeFits& f, long outputs) const {
+  std::vector<double> x;
+  for (int j : f.nodes) x.push_back((j + 0.5) * rod.dx);
+  return rod.analytic().history(x, p_.dt, outputs);
+}
+
+Eigen::VectorXd ErrorBudgetStudy::analytic_probe(const RodScene& rod, double x, long outputs) const {
+  return rod.analytic().history({x}, p_.dt, outputs).col(0);
+}
+
+// 1. The fits at the probes (geometry only) and the analytic values at their nodes.
+void ErrorBudgetStudy::setup() {
+  p_.rod.validate();
+  require(p_.steps > 0 && p_.dt > 0.0, "--steps and --dt must be positive, got {} and {}", p_.steps, p_.dt);
+  require(!p_.probes.empty(), "--probes: at least one probe is needed");
+  p_.scaling_steps = std::min(p_.scaling_steps, p_.steps);
+  fits_ = make_fits(p_.rod, p_.mls_degree, p_.ls_degree, parse_ls_solver(p_.ls_solver));
+  analytic_ = analytic_nodes(p_.rod, fits_, p_.steps);
+}
+
+// Rows of budget.csv for one discretisation (histories at fits_.nodes).
+void ErrorBudgetStudy::budget_rows(const std::string& disc, const Eigen::MatrixXd& exact_in_time,
+                                   const Eigen::MatrixXd& verlet, const Eigen::MatrixXd& euler, double dt) {
+  for (std::size_t k = 0; k < p_.probes.size(); ++k) {
+    const Eigen::VectorXd u = analytic_probe(p_.rod, p_.probes[k], p_.steps);
+    for (std::size_t m = 0; m < 3; ++m) {
+      const NodalWeights& w = fits_.fits[k][m];
+      const Eigen::VectorXd exact_fit = fits_.apply(exact_in_time, w), verlet_fit = fits_.apply(verlet, w);
+      const std::vector<std::pair<const char*, Eigen::VectorXd>> parts{
+          {"model_space", exact_fit - u},
+          {"model_nodal", fits_.apply(exact_in_time - analytic_, w)},
+          {"reconstruction", fits_.apply(analytic_, w) - u},
+          {"time_verlet", verlet_fit - exact_fit},
+          {"time_euler", fits_.apply(euler, w) - exact_fit},
+          {"total", verlet_fit - u}};
+      if (m == 2) {
+        const std::string x = fmt::format("x{:.10g}", p_.probes[k]);
+        if (disc == "pd") {
+          pd_recon_model_.emplace_back(stats(parts[2].second).rms, stats(parts[0].second).rms);
+          history_.emplace_back(x + "_analytic_m", u);
+          history_.emplace_back(x + "_pd_mls_m", verlet_fit);
+        }
+        history_.emplace_back(fmt::format("{}_{}_exact_mls_m", x, disc), exact_fit);
+      }
+      for (const auto& [part, e] : parts) {
+        const ErrorStats s = stats(e);
+        const bool timed = std::string(part).starts_with("time") || std::string(part) == "total";
+        budget_.row() << disc << p_.probes[k] << kMethods[m] << part
+                      << (timed ? std::optional<double>(dt) : std::nullopt) << s.rms << s.max;
+        if (m == 2) fmt::print("  {:<15} x = {:<7} mls {:<15} RMS {:.3e} m  max {:.3e} m\n", disc, p_.probes[k], part, s.rms, s.max);
+      }
+    }
+  }
+}
+
+// 2. PD (CVODE + modal check), FEM lumped and consistent (modal), each with Verlet and Euler; then the sweeps.
+void ErrorBudgetStudy::run() {
+  const Body<1> body = p_.rod.body();
+  const int first = p_.rod.first_real();
+  std::vector<Eigen::Index> dofs;
+  for (int j : fits_.nodes) dofs.push_back(first + j);
+  const Dofs u0 = p_.rod.initial_displacement(), v0 = Dofs::Zero(body.dofs());
+  double start = wall_seconds();
+  CvodeDynamics cv(body, p_.cvode);
+  const Eigen::MatrixXd pd_exact = cv.history(u0, v0, p_.dt, p_.steps, dofs);
+  const CvodeStats cs = cv.stats();
+  const double modal_diff = modal_diff_ =
+      (pd_exact - ModalDynamics(linear_system(body)).solution(u0, v0, dofs).history(p_.dt, p_.steps)).cwiseAbs().maxCoeff();
+  notes_.push_back(fmt::format("pd exact in time: CVODE adams rtol={:g} atol_u={:g} m atol_v={:g} m/s ({} steps, {} "
+                               "RHS evaluations); max |CVODE - modal solution| = {:.3g} m",
+                               p_.cvode.rtol, p_.cvode.atol_displacement, p_.cvode.atol_velocity, cs.steps,
+                               cs.rhs_evals, modal_diff));
+  fmt::print("PD: CVODE {} steps in {:.2f} s, |CVODE - modal| = {:.3g} m\n", cs.steps, wall_seconds() - start, modal_diff);
+  auto explicit_run = [&](const auto& model, const Dofs& uu0, const std::vector<Eigen::Index>& d, Scheme scheme,
+                          double dt, long refine) {
+    Dofs u = uu0, v = Dofs::Zero(model.dofs());
+    DynamicsOptions o{scheme, dt, p_.steps * refine};
+    return integrate_recording(model, u, v, o, d, refine).u;
+  };
+  budget_rows("pd", pd_exact, explicit_run(body, u0, dofs, Scheme::velocity_verlet, p_.dt, 1),
+              explicit_run(body, u0, dofs, Scheme::semi_implicit_euler, p_.dt, 1), p_.dt);
+  for (FemMass mass : {FemMass::lumped, FemMass::consistent}) {
+    start = wall_seconds();
+    const FemBar bar(p_.rod.fem_setup(mass));
+    std::vector<Eigen::Index> nodes;
+    for (int j : fits_.nodes) nodes.push_back(j + 1);  // FEM node 0 is x = 0
+    const Dofs w0 = p_.rod.fem_initial_displacement();
+    const Eigen::MatrixXd exact =
+        ModalDynamics(bar.linear_system()).solution(w0, Dofs::Zero(bar.dofs()), nodes).history(p_.dt, p_.steps);
+    long refine = 1;  // the explicit FEM step: dt / 2^k below Irons' bound
+    while (p_.dt / static_cast<double>(refine) > bar.stable_time_step()) refine *= 2;
+    budget_rows(fmt::format("fem_{}", to_string(mass)), exact,
+                explicit_run(bar, w0, nodes, Scheme::velocity_verlet, p_.dt / static_cast<double>(refine), refine),
+                explicit_run(bar, w0, nodes, Scheme::semi_implicit_euler, p_.dt / static_cast<double>(refine), refine),
+                p_.dt / static_cast<double>(refine));
+    fmt::print("FEM {}: modal + explicit at dt / {} in {:.2f} s\n", to_string(mass), refine, wall_seconds() - start);
+  }
+  notes_.push_back("fem exact in time: modal superposition (time/modal.hpp); explicit FEM runs at dt / 2^k below "
+                   "Irons' element bound");
+  start = wall_seconds();
+  dt_sweep(body, pd_exact);
+  degree_sweep();
+  dx_sweep();
+  fmt::print("sweeps in {:.2f} s\n", wall_seconds() - start);
+}
+
+void ErrorBudgetStudy::scaling_row(const std::string& sweep, const std::string& disc, const std::string& method,
+                                   double x, const std::string& part, double dx, double dt,
+                                   std::optional<double> degree, ErrorStats e, std::optional<ErrorStats> previous,
+                                   bool halving) {
+  std::optional<double> ratio, order;
+  if (previous) ratio = previous->rms / e.rms;
+  if (ratio && halving) order = std::log2(*ratio);
+  if (order) {  // the last level written is the finest
+    auto& finest = finest_order_[sweep + "/" + disc + "/" + part];
+    if (finest.size() == p_.probes.size()) finest.clear();
+    finest.push_back(*order);
+  }
+  scaling_.row() << sweep << disc << method << x << part << dx << dt << degree << e.rms << e.max << ratio << order;
+}
+
+// dt halved: Verlet and semi-implicit Euler against CVODE, MLS at each probe, over the first scaling_steps outputs.
+void ErrorBudgetStudy::dt_sweep(const Body<1>& body, const Eigen::MatrixXd& exact_in_time) {
+  std::vector<Eigen::Index> dofs;
+  for (int j : fits_.nodes) dofs.push_back(p_.rod.first_real() + j);
+  const Eigen::MatrixXd exact = exact_in_time.topRows(p_.scaling_steps + 1);
+  for (Scheme scheme : {Scheme::velocity_verlet, Scheme::semi_implicit_euler}) {
+    std::vector<std::optional<ErrorStats>> previous(p_.probes.size());
+    for (int level = 0; level < p_.dt_levels; ++level) {
+      const long refine = 1L << level;
+      Dofs u = p_.rod.initial_displacement(), v = Dofs::Zero(body.dofs());
+      DynamicsOptions o{scheme, p_.dt / static_cast<double>(refine), p_.scaling_steps * refine};
+      const Eigen::MatrixXd h = integrate_recording(body, u, v, o, dofs, refine).u;
+      for (std::size_t k = 0; k < p_.probes.size(); ++k) {
+        const NodalWeights& w = fits_.fits[k][2];
+        const ErrorStats e = stats(fits_.apply(h, w) - fits_.apply(exact, w));
+        scaling_row("dt", "pd", "mls", p_.probes[k], scheme == Scheme::velocity_verlet ? "time_verlet" : "time_euler",
+                    p_.rod.dx, o.dt, std::nullopt, e, previous[k], true);
+        previous[k] = e;
+      }
+    }
+  }
+}
+
+// Degree raised: the reconstruction error alone, MLS degree 1-3 and LS (mapped QR) degree 1-4, over the run.
+void ErrorBudgetStudy::degree_sweep() {
+  for (const char* method : {"mls", "ls"}) {
+    std::vector<std::optional<ErrorStats>> previous(p_.probes.size());
+    for (int degree = 1; degree <= (method == std::string("mls") ? 3 : 4); ++degree) {
+      const ProbeFits f = make_fits(p_.rod, std::min(degree, 3), degree, LsSolver::mapped_qr);
+      const Eigen::MatrixXd a = analytic_nodes(p_.rod, f, p_.steps);
+      for (std::size_t k = 0; k < p_.probes.size(); ++k) {
+        const NodalWeights& w = f.fits[k][method == std::string("mls") ? 2 : 1];
+        const ErrorStats e = stats(f.apply(a, w) - analytic_probe(p_.rod, p_.probes[k], p_.steps));
+        scaling_row("degree", "analytic", method, p_.probes[k], "reconstruction", p_.rod.dx, p_.dt, degree, e,
+                    previous[k], false);
+        previous[k] = e;
+      }
+    }
+  }
+}
+
+// dx halved (horizon delta = 3.015 dx shrinks with it): model_space of PD and lumped FEM and the
+// reconstruction, MLS at each probe, exact in time by the modal solution, over the run.
+void ErrorBudgetStudy::dx_sweep() {
+  std::map<std::string, std::vector<std::optional<ErrorStats>>> previous;
+  for (int level = 0; level < p_.dx_levels; ++level) {
+    RodScene rod = p_.rod;
+    rod.dx = p_.rod.dx * 4.0 / static_cast<double>(1 << level);
+    rod.points = static_cast<int>(std::lround(p_.rod.length() / rod.dx));
+    const ProbeFits f = make_fits(rod, p_.mls_degree, p_.ls_degree, LsSolver::mapped_qr);
+    const Eigen::MatrixXd a = analytic_nodes(rod, f, p_.steps);
+    std::vector<Eigen::Index> pd_dofs, fem_nodes;
+    for (int j : f.nodes) {
+      pd_dofs.push_back(rod.first_real() + j);
+      fem_nodes.push_back(j + 1);
+    }
+    const Body<1> body = rod.body();
+    const FemBar bar(rod.fem_setup(FemMass::lumped));
+    const std::map<std::string, Eigen::MatrixXd> fields{
+        {"pd", ModalDynamics(linear_system(body))
+                   .solution(rod.initial_displacement(), Dofs::Zero(body.dofs()), pd_dofs)
+                   .history(p_.dt, p_.steps)},
+        {"fem_lumped", ModalDynamics(bar.linear_system())
+                           .solution(rod.fem_initial_displacement(), Dofs::Zero(bar.dofs()), fem_nodes)
+                           .history(p_.dt, p_.steps)},
+        {"analytic", a}};
+    for (const auto& [disc, h] : fields) {
+      auto& prev = previous[disc];
+      prev.resize(p_.probes.size());
+      for (std::size_t k = 0; k < p_.probes.size(); ++k) {
+        const ErrorStats e = stats(f.apply(h, f.fits[k][2]) - analytic_probe(rod, p_.probes[k], p_.steps));
+        scaling_row("dx", disc, "mls", p_.probes[k], disc == "analytic" ? "reconstruction" : "model_space", rod.dx,
+                    p_.dt, std::nullopt, e, prev[k], true);
+        prev[k] = e;
+      }
+    }
+  }
+}
+
+// 3. Write both tables whole; print the budget at the middle probe.
+void ErrorBudgetStudy::output_results(const Provenance& provenance) {
+  Provenance prov = provenance;
+  prov.notes = notes_;
+  std::vector<std::string> columns{"time_s"};
+  for (const auto& [name, v] : history_) columns.push_back(name);
+  CsvTable history(columns);
+  for (long s = 0; s <= p_.steps; ++s) {
+    history.row() << static_cast<double>(s) * p_.dt;
+    for (const auto& column : history_) history << column.second[s];
+  }
+  OutputFiles out(p_.out);
+  out.add("budget.csv", budget_.str(prov));
+  out.add("history.csv", history.str(prov));
+  out.add("scaling.csv", scaling_.str(prov));
+  for (const auto& path : out.commit()) fmt::print("wrote {}\n", path.string());
+
+  // Self-check: CVODE agrees with the modal solution to 1e-7 eps0 L (1e-10 m: 25x below the smallest
+  // part, the MLS reconstruction), the fit adds far less than the PD model, and each part scales at its
+  // expected order on the finest halving (Verlet 2, Euler 1, PD and FEM model 1: the kinks).
+  const double amplitude = std::abs(p_.rod.initial_strain) * p_.rod.length();
+  bool ok = modal_diff_ <= 1e-7 * amplitude;
+  for (const auto& [recon, model] : pd_recon_model_) ok = ok && recon < 0.1 * model;
+  const std::map<std::string, std::pair<double, double>> expected{
+      {"dt/pd/time_verlet", {1.8, 2.2}}, {"dt/pd/time_euler", {0.8, 1.2}}, {"dx/pd/model_space", {0.8, 1.2}},
+      {"dx/fem_lumped/model_space", {0.8, 1.2}}};
+  for (const auto& [key, range] : expected) {
+    const auto it = finest_order_.find(key);
+    if (it == finest_order_.end()) continue;  // a sweep with one level has no order
+    for (double order : it->second) {
+      ok = ok && order >= range.first && order <= range.second;
+      fmt::print("  finest observed order {:<28} {:6.3f} (expected in [{}, {}])\n", key, order, range.first, range.second);
+    }
+  }
+  fmt::print("self-check (|CVODE - modal| = {:.3g} m <= 1e-7 eps0 L, reconstruction < 10% of the PD model error, "
+             "orders): {}\n",
+             modal_diff_, ok ? "PASS" : "FAIL");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Params p;
+  auto app = make_app("Error budget of the rod (paper Sec. 4.2): PD model, time integration and fit apart", "error_budget");
+  app->add_option("--points", p.rod.points, "Real PD points along the rod")->check(CLI::Range(8, 100000));
+  app->add_option("--dx", p.rod.dx, "Point spacing [m]")->check(CLI::PositiveNumber);
+  app->add_option("--dt", p.dt, "Time step of the explicit runs and output interval [s]")->check(CLI::PositiveNumber);
+  app->add_option("--steps", p.steps, "Number of time steps")->check(CLI::Range(1L, 10000000L));
+  app->add_option("--probes", p.probes, "Probe positions x [m], comma separated")->delimiter(',');
+  app->add_option("--mls-degree", p.mls_degree, "MLS basis degree")->check(CLI::Range(1, 3));
+  app->add_option("--weight", p.weight, "MLS weight function")
+      ->check(CLI::IsMember({"exponential", "exponential-shifted", "cubic-spline", "quartic-spline"}));
+  app->add_option("--radius-factor", p.radius_factor, "MLS support radius R / delta (also the LS window)")
+      ->check(CLI::PositiveNumber);
+  app->add_option("--ls-degree", p.ls_degree, "LS polynomial degree")->check(CLI::Range(0, 10));
+  app->add_option("--ls-solver", p.ls_solver, "LS solver: normal-equations (paper) or mapped-qr")
+      ->check(CLI::IsMember({"normal-equations", "mapped-qr"}));
+  app->add_option("--rtol", p.cvode.rtol, "CVODE relative tolerance of the PD reference")->check(CLI::Range(1e-14, 1e-4));
+  app->add_option("--scaling-steps", p.scaling_steps, "Steps of the dt sweep")->check(CLI::Range(1L, 10000000L));
+  app->add_option("--dx-levels", p.dx_levels, "dx sweep: 4 dx / 2^k, k < levels")->check(CLI::Range(1, 5));
+  app->add_option("--dt-levels", p.dt_levels, "dt sweep: dt / 2^k, k < levels")->check(CLI::Range(1, 8));
+  app->add_option("--out", p.out, "Output folder");
+  return run_main(*app, argc, argv, [&] {
+    fmt::print("{}\n", options_line(*app));
+    ErrorBudgetStudy study(p);
+    study.setup();
+    study.run();
+    study.output_results(provenance(*app, "error_budget"));
+  });
+}
