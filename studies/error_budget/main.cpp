@@ -23,6 +23,8 @@
 //   budget.csv   discretisation,probe_x_m,method,part,dt_s,rms_err_m,max_abs_err_m (errors over all steps)
 //   history.csv  time_s, per probe X: X_analytic_m, X_pd_mls_m (Verlet, = rod_vibration), X_pd_exact_mls_m,
 //                X_fem_lumped_mls_m, X_fem_consistent_mls_m (exact in time): Fig. 5 with the classical curve
+//   nodes.csv    time_s, x<node>_<discretisation>_exact_m: the exact-in-time nodal values every 50 steps
+//                (checked against reference/data/cvode_rod and cvode_fem_rod)
 //   scaling.csv  sweep,discretisation,method,probe_x_m,part,dx_m,dt_s,degree,rms_err_m,max_abs_err_m,
 //                ratio_to_previous,observed_order (observed_order = log2 ratio for dx and dt halved)
 
@@ -118,6 +120,7 @@ class ErrorBudgetStudy {
   std::map<std::string, std::vector<double>> finest_order_;  // "sweep/discretisation/part" -> per probe
   std::vector<std::pair<double, double>> pd_recon_model_;     // MLS: (reconstruction, model_space) RMS per probe
   std::vector<std::pair<std::string, Eigen::VectorXd>> history_;  // MLS fits over time, per probe
+  std::vector<std::pair<std::string, Eigen::MatrixXd>> exact_;    // exact-in-time nodal histories
 };
 
 ProbeFits ErrorBudgetStudy::make_fits(const RodScene& rod, int mls_degree, int ls_degree, LsSolver solver) const {
@@ -169,6 +172,7 @@ void ErrorBudgetStudy::setup() {
 // Rows of budget.csv for one discretisation (histories at fits_.nodes).
 void ErrorBudgetStudy::budget_rows(const std::string& disc, const Eigen::MatrixXd& exact_in_time,
                                    const Eigen::MatrixXd& verlet, const Eigen::MatrixXd& euler, double dt) {
+  exact_.emplace_back(disc, exact_in_time);
   for (std::size_t k = 0; k < p_.probes.size(); ++k) {
     const Eigen::VectorXd u = analytic_probe(p_.rod, p_.probes[k], p_.steps);
     for (std::size_t m = 0; m < 3; ++m) {
@@ -357,8 +361,18 @@ void ErrorBudgetStudy::output_results(const Provenance& provenance) {
     history.row() << static_cast<double>(s) * p_.dt;
     for (const auto& column : history_) history << column.second[s];
   }
+  std::vector<std::string> node_columns{"time_s"};
+  for (const auto& [disc, h] : exact_)
+    for (int j : fits_.nodes) node_columns.push_back(fmt::format("x{:.10g}_{}_exact_m", (j + 0.5) * p_.rod.dx, disc));
+  CsvTable nodes(node_columns);
+  for (long s = 0; s <= p_.steps; s += 50) {
+    nodes.row() << static_cast<double>(s) * p_.dt;
+    for (const auto& [disc, h] : exact_)
+      for (Eigen::Index c = 0; c < h.cols(); ++c) nodes << h(s, c);
+  }
   OutputFiles out(p_.out);
   out.add("budget.csv", budget_.str(prov));
+  out.add("nodes.csv", nodes.str(prov));
   out.add("history.csv", history.str(prov));
   out.add("scaling.csv", scaling_.str(prov));
   for (const auto& path : out.commit()) fmt::print("wrote {}\n", path.string());

@@ -1,0 +1,15 @@
+# error_budget: the rod's error split into PD model, time integration and fit (issue 5).
+STUDIES += error_budget
+BUDGET_DATA := reports/data/error_budget
+BUDGET_CSV  := $(addprefix $(BUDGET_DATA)/,budget.csv history.csv nodes.csv scaling.csv)
+BUDGET_FIGS := $(addprefix reports/figures/error_budget_,parts.png scaling.png fig5_fem.png)
+FIGURES     += $(BUDGET_FIGS)
+
+$(BUDGET_CSV) &: $(BIN)/error_budget
+	$(BIN)/error_budget --out $(BUDGET_DATA)
+
+reports/figures/error_budget_%.png: reports/error_budget/%.gp reports/common.gp $(BUDGET_CSV)
+	@mkdir -p reports/figures
+	gnuplot -e "data='$(BUDGET_DATA)'; out='$@'" $<
+
+error_budget-figures: $(BUDGET_FIGS)
