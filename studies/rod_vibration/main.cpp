@@ -140,7 +140,7 @@ void RodVibrationStudy::setup() {
 
 ProbeFit RodVibrationStudy::fit_nearest(double x) const {
   const NodalWeights w = nearest_node_weights(nodes_, Vec<1>(x));
-  return {"nearest_node", "-", w.node, w.weight, w.nodes};
+  return {"nearest_node", "-", w.node, w.weight, w.nodes, 1.0, "ok", {}, 0.0};
 }
 
 ProbeFit RodVibrationStudy::fit_mls(double x) const {
@@ -149,7 +149,7 @@ ProbeFit RodVibrationStudy::fit_mls(double x) const {
     fail_input("--radius-factor {}: MLS at probe x = {} m is {} ({} nodes with weight for {} basis terms, "
                "condition {:.3g})",
                p_.radius_factor, x, to_string(w.status), w.nodes, mls_->basis().size(), w.condition);
-  return {"mls", "cholesky", w.node, w.weight, w.nodes, w.condition};
+  return {"mls", "cholesky", w.node, w.weight, w.nodes, w.condition, "ok", {}, 0.0};
 }
 
 ProbeFit RodVibrationStudy::fit_ls(double x, LsSolver solver) const {
@@ -160,7 +160,7 @@ ProbeFit RodVibrationStudy::fit_ls(double x, LsSolver solver) const {
           "--ls-degree {} with --radius-factor {}: the LS window at x = {} m holds {} nodes, the fit needs {}",
           p_.ls_degree, p_.radius_factor, x, window.size(), p_.ls_degree + 1);
   const NodalWeights w = least_squares_weights(nodes_, window, Vec<1>(x), p_.ls_degree, solver);
-  return {"ls", to_string(solver), w.node, w.weight, w.nodes, w.condition, to_string(w.status)};
+  return {"ls", to_string(solver), w.node, w.weight, w.nodes, w.condition, to_string(w.status), {}, 0.0};
 }
 
 // 2. Integrate the PD rod, keeping the nodal histories the fits need (and the analytic values
