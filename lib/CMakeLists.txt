@@ -22,4 +22,4 @@ target_link_libraries(pdmls PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nanoflann::n
 find_package(SUNDIALS 6 REQUIRED CONFIG)
 add_library(pdmls_cvode STATIC ${CMAKE_CURRENT_SOURCE_DIR}/src/time/cvode.cpp)
 target_link_libraries(pdmls_cvode PUBLIC pdmls PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
-  SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared SUNDIALS::sunnonlinsolfixedpoint_shared)
+  SUNDIALS::sunmatrixband_shared SUNDIALS::sunnonlinsolfixedpoint_shared)

@@ -7,12 +7,12 @@
 #include <cstdlib>
 #include <exception>
 #include <iostream>
+#include <vector>
 
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_band.h>
 #include <sunmatrix/sunmatrix_band.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
@@ -209,6 +209,94 @@ N_Vector with_fast_kernels(N_Vector v) {
   return v;
 }
 
+// The same -O0 build makes SUNLinSol_Band's LU (SUNDlsMat_bandGBTRF/GBTRS) two thirds of a BDF run.
+// This is a SUNLinearSolver of our own (the generic linear solver interface is SUNDIALS' extension
+// point for that) doing the same LINPACK-style banded LU with partial pivoting in place on the
+// SUNBandMatrix storage, whose smu - mu extra upper diagonals hold the fill-in.
+namespace band_lu {
+struct Content {
+  std::vector<sunindextype> pivot;
+  sunindextype last_flag = 0;
+};
+Content& content(SUNLinearSolver s) { return *static_cast<Content*>(s->content); }
+
+// Element (i, j) of a band matrix stored by columns: cols[j][i - j + smu].
+int setup(SUNLinearSolver s, SUNMatrix A) {
+  const sunindextype n = SUNBandMatrix_Columns(A), ml = SUNBandMatrix_LowerBandwidth(A);
+  const sunindextype mu = SUNBandMatrix_UpperBandwidth(A), smu = SUNBandMatrix_StoredUpperBandwidth(A);
+  double** cols = SUNBandMatrix_Cols(A);
+  auto& piv = content(s).pivot;
+  piv.resize(static_cast<std::size_t>(n));
+  for (sunindextype j = 0; j < n; ++j) std::fill_n(cols[j], smu - mu, 0.0);  // fill-in rows start at 0
+  for (sunindextype k = 0; k < n; ++k) {
+    double* ck = cols[k] + smu;  // ck[i - k] = a(i, k)
+    const sunindextype last_row = std::min(n - 1, k + ml);
+    sunindextype l = k;
+    for (sunindextype i = k + 1; i <= last_row; ++i)
+      if (std::abs(ck[i - k]) > std::abs(ck[l - k])) l = i;
+    piv[static_cast<std::size_t>(k)] = l;
+    if (ck[l - k] == 0.0) return static_cast<int>(content(s).last_flag = k + 1);  // singular: recoverable
+    if (l != k) std::swap(ck[l - k], ck[0]);
+    const double scale = -1.0 / ck[0];
+    for (sunindextype i = k + 1; i <= last_row; ++i) ck[i - k] *= scale;
+    const sunindextype last_col = std::min(n - 1, k + smu);
+    for (sunindextype j = k + 1; j <= last_col; ++j) {
+      double* cj = cols[j] + smu;  // cj[i - j] = a(i, j)
+      const double t = cj[l - j];
+      if (l != k) std::swap(cj[l - j], cj[k - j]);
+      if (t != 0.0)
+        for (sunindextype i = k + 1; i <= last_row; ++i) cj[i - j] += t * ck[i - k];
+    }
+  }
+  content(s).last_flag = 0;
+  return SUNLS_SUCCESS;
+}
+
+int solve(SUNLinearSolver s, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype) {
+  const sunindextype n = SUNBandMatrix_Columns(A), ml = SUNBandMatrix_LowerBandwidth(A);
+  const sunindextype smu = SUNBandMatrix_StoredUpperBandwidth(A);
+  double** cols = SUNBandMatrix_Cols(A);
+  const auto& piv = content(s).pivot;
+  double* xd = N_VGetArrayPointer(x);
+  const double* bd = N_VGetArrayPointer(b);
+  std::copy_n(bd, n, xd);
+  for (sunindextype k = 0; k + 1 < n; ++k) {  // L y = P b
+    const sunindextype l = piv[static_cast<std::size_t>(k)];
+    const double t = xd[l];
+    if (l != k) std::swap(xd[l], xd[k]);
+    const double* ck = cols[k] + smu;
+    for (sunindextype i = k + 1; i <= std::min(n - 1, k + ml); ++i) xd[i] += t * ck[i - k];
+  }
+  for (sunindextype k = n - 1; k >= 0; --k) {  // U x = y
+    const double* ck = cols[k] + smu;
+    xd[k] /= ck[0];
+    const double t = -xd[k];
+    for (sunindextype i = std::max<sunindextype>(0, k - smu); i < k; ++i) xd[i] += t * ck[i - k];
+  }
+  content(s).last_flag = 0;
+  return SUNLS_SUCCESS;
+}
+
+SUNLinearSolver create(SUNContext ctx) {
+  SUNLinearSolver s = non_null(SUNLinSolNewEmpty(ctx), "SUNLinSolNewEmpty");
+  s->content = new Content();
+  s->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
+  s->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
+  s->ops->initialize = [](SUNLinearSolver) { return SUNLS_SUCCESS; };
+  s->ops->setup = setup;
+  s->ops->solve = solve;
+  s->ops->lastflag = [](SUNLinearSolver ls) { return content(ls).last_flag; };
+  s->ops->free = [](SUNLinearSolver ls) {
+    if (ls == nullptr) return SUNLS_SUCCESS;
+    delete static_cast<Content*>(ls->content);
+    ls->content = nullptr;
+    SUNLinSolFreeEmpty(ls);
+    return SUNLS_SUCCESS;
+  };
+  return s;
+}
+}  // namespace band_lu
+
 Eigen::Index bandwidth(const Eigen::SparseMatrix<double>& m) {
   Eigen::Index b = 0;
   for (Eigen::Index c = 0; c < m.outerSize(); ++c)
@@ -354,6 +442,7 @@ CvodeDynamics::CvodeDynamics(Eigen::Index dofs, double density, Forces forces, c
   m.check(CVodeSetMaxNumSteps(mem, o.max_steps), "CVodeSetMaxNumSteps");
   if (o.max_order > 0) m.check(CVodeSetMaxOrd(mem, o.max_order), "CVodeSetMaxOrd");
   if (o.max_step > 0.0) m.check(CVodeSetMaxStep(mem, o.max_step), "CVodeSetMaxStep");
+  if (o.stability_limit_detection) m.check(CVodeSetStabLimDet(mem, SUNTRUE), "CVodeSetStabLimDet");
   if (o.method == CvodeMethod::adams) {
     m.nonlinear_solver.reset(non_null(SUNNonlinSol_FixedPoint(m.y.get(), 0, ctx), "SUNNonlinSol_FixedPoint"));
     m.check(CVodeSetNonlinearSolver(mem, m.nonlinear_solver.get()), "CVodeSetNonlinearSolver");
@@ -362,7 +451,7 @@ CvodeDynamics::CvodeDynamics(Eigen::Index dofs, double density, Forces forces, c
     const auto upper = static_cast<sunindextype>(std::max<Eigen::Index>(1, 2 * m.band - 1));
     const auto lower = static_cast<sunindextype>(std::min<Eigen::Index>(2 * m.band + 1, 2 * dofs - 1));
     m.jacobian.reset(non_null(SUNBandMatrix(size, std::min<sunindextype>(upper, size - 1), lower, ctx), "SUNBandMatrix"));
-    m.linear_solver.reset(non_null(SUNLinSol_Band(m.y.get(), m.jacobian.get(), ctx), "SUNLinSol_Band"));
+    m.linear_solver.reset(band_lu::create(ctx));
     m.check(CVodeSetLinearSolver(mem, m.linear_solver.get(), m.jacobian.get()), "CVodeSetLinearSolver", true);
     m.check(CVodeSetJacFn(mem, &Impl::jac), "CVodeSetJacFn", true);
   }

@@ -25,7 +25,7 @@ namespace pdmls {
 
 enum class CvodeMethod {
   adams,  ///< CV_ADAMS with SUNNonlinSol_FixedPoint: non-stiff, orders up to 12
-  bdf,    ///< CV_BDF with Newton and SUNLinSol_Band on the user's banded Jacobian: stiff, orders up to 5
+  bdf,    ///< CV_BDF with Newton and a band LU of the user's banded Jacobian: stiff, orders up to 5
 };
 /// "adams" or "bdf".
 [[nodiscard]] const char* to_string(CvodeMethod method) noexcept;
@@ -40,6 +40,9 @@ struct CvodeOptions {
   long max_steps = 100'000'000;      ///< internal steps allowed per advance() (CVodeSetMaxNumSteps)
   int max_order = 0;                 ///< 0: CVODE's default (12 Adams, 5 BDF)
   double max_step = 0.0;             ///< largest internal step [s]; 0: no limit
+  /// BDF only (CVodeSetStabLimDet): detect the order-3-5 instability for eigenvalues near the
+  /// imaginary axis (undamped stiff vibration) and reduce the order.
+  bool stability_limit_detection = false;
 };
 
 /// CVODE's counters (CVodeGet*) after the last advance().
@@ -57,7 +60,8 @@ struct CvodeStats {
 
 /// CVODE on the first-order form of rho u'' = f(u) with y = (u_0, v_0, u_1, v_1, ...): u and v
 /// are interleaved per DOF so that a stiffness of bandwidth b (DOFs) gives a first-order Jacobian
-/// of upper bandwidth max(1, 2b - 1) and lower bandwidth 2b + 1, which SUNLinSol_Band solves.
+/// of upper bandwidth max(1, 2b - 1) and lower bandwidth 2b + 1 (a SUNBandMatrix, factorised by a
+/// LINPACK-style band LU with partial pivoting, as SUNLinSol_Band does).
 class CvodeDynamics {
  public:
   /// f(u) [force density, so that rho u'' = f]; must fill f with dofs() entries.
