@@ -1,16 +1,18 @@
 // Stability on stiff and extreme cases: where each method breaks, and how it says so (issue 5).
 //
 // 1. Time step, the paper's rod (Sec. 4.1): velocity Verlet and semi-implicit Euler at dt = 0.10 ..
-//    1.20 dt_crit in steps of 0.02 (3000 steps each, --allow-unstable), the error at the end against
-//    the exact modal solution (time/modal.hpp); the measured limit (bisection between the last stable
+//    1.20 dt_crit in steps of 0.02 (--allow-unstable), each run to t = 1000 dt_crit, the error there
+//    against the exact modal solution (time/modal.hpp); the measured limit (bisection between the last stable
 //    and the first unstable dt, 20000-step runs) against Silling-Askari's dt_crit, the paper's formula
 //    and the exact limit 2 / omega_max of the linear stiffness.
 // 2. A stiff rod: the segment [0.25, 0.35] m is 1e4 times stiffer (BodySetup::micromodulus_scale),
 //    released from its static sag under a uniform body force (so the stiff segment starts at rest in
 //    equilibrium); 2000 outputs of 1.95e-7 s. Velocity Verlet (at 0.9 dt_crit, and at the paper's dt)
-//    against CVODE BDF (orders <= 2 and <= 5) and Adams, at most 100 internal steps per output (Verlet
-//    needs 74): steps, right-hand sides, Jacobians, wall time and the max nodal error against the
-//    modal solution. Correct means within 1e-4 of the sag's amplitude.
+//    against CVODE BDF (orders <= 2 and <= 5, the latter also with stability limit detection) and
+//    Adams, at most 100 internal steps per output (Verlet needs 74): steps, right-hand sides,
+//    Jacobians, wall time and the max nodal error against the modal solution. Correct means within
+//    1e-4 of the sag's amplitude. BDF orders 3-5 are not stable for undamped vibration near the
+//    imaginary axis: once the stiff segment rings, CVODE's step collapses to its period.
 // 3. Fitting extremes (fitting_extremes.cpp).
 // Every case ends in one of: correct, refused (a named error), accuracy_loss (error given).
 //
@@ -48,7 +50,8 @@ namespace {
 struct Params {
   RodScene rod;
   double sweep_from = 0.10, sweep_to = 1.20, sweep_step = 0.02;  // dt / dt_crit
-  long sweep_steps = 3000, bisection_steps = 20000;
+  double sweep_time = 1000.0;  // [dt_crit]: every sweep run ends at (about) this time
+  long bisection_steps = 20000;
   double stiff_begin = 0.25, stiff_end = 0.35, stiff_factor = 1e4;  // [m], [m], micromodulus scale
   double body_force = 2e8;  // [N/m^3], the sag's load
   double dt_out = 1.95e-7;  // [s]
@@ -109,15 +112,16 @@ void StabilityStudy::run_time_step() {
       const double ratio = std::round((p_.sweep_from + static_cast<double>(k) * p_.sweep_step) * 1e9) / 1e9;
       const double dt = ratio * dt_crit_;
       double drift = NAN;
-      const Outcome o = explicit_run(scheme, dt, p_.sweep_steps, true, &drift);
-      sweep_.row() << to_string(scheme) << dt << ratio << p_.sweep_steps << o.outcome << o.error << tolerance_
+      const long steps = std::lround(p_.sweep_time / ratio);
+      const Outcome o = explicit_run(scheme, dt, steps, true, &drift);
+      sweep_.row() << to_string(scheme) << dt << ratio << steps << o.outcome << o.error << tolerance_
                    << (std::isfinite(drift) ? std::optional<double>(drift) : std::nullopt) << o.message;
       if (o.outcome != "refused") stable = dt;
       else if (unstable == 0.0) unstable = dt;
     }
     // Without --allow-unstable a step above dt_crit is refused before the first step.
-    const Outcome o = explicit_run(scheme, 1.05 * dt_crit_, p_.sweep_steps, false, nullptr);
-    sweep_.row() << to_string(scheme) << 1.05 * dt_crit_ << 1.05 << p_.sweep_steps << o.outcome << o.error
+    const Outcome o = explicit_run(scheme, 1.05 * dt_crit_, 100, false, nullptr);
+    sweep_.row() << to_string(scheme) << 1.05 * dt_crit_ << 1.05 << 100L << o.outcome << o.error
                  << tolerance_ << std::optional<double>() << o.message;
     require(unstable > stable && stable > 0.0, "the sweep found no stability limit in [{}, {}] dt_crit",
             p_.sweep_from, p_.sweep_to);
@@ -195,12 +199,13 @@ void StabilityStudy::run_stiff_rod() {
           });
     }
   }
-  struct Cv { const char* run; CvodeMethod method; double rtol; int order; };
+  struct Cv { const char* run; CvodeMethod method; double rtol; int order; bool stald = false; };
   for (const Cv& c : {Cv{"bdf2_rtol1e-4", CvodeMethod::bdf, 1e-4, 2}, Cv{"bdf2_rtol1e-6", CvodeMethod::bdf, 1e-6, 2},
                       Cv{"bdf2_rtol1e-8", CvodeMethod::bdf, 1e-8, 2}, Cv{"bdf5_rtol1e-4", CvodeMethod::bdf, 1e-4, 5},
-                      Cv{"bdf5_rtol1e-6", CvodeMethod::bdf, 1e-6, 5}, Cv{"adams_rtol1e-6", CvodeMethod::adams, 1e-6, 12}})
+                      Cv{"bdf5_rtol1e-6", CvodeMethod::bdf, 1e-6, 5}, Cv{"bdf5_stald_rtol1e-6", CvodeMethod::bdf, 1e-6, 5, true},
+                      Cv{"adams_rtol1e-6", CvodeMethod::adams, 1e-6, 12}})
     add(c.run, to_string(c.method), c.rtol, c.order, std::nullopt, [&](long& steps, long& rhs, long& jac, long& setups) {
-      CvodeOptions o{c.method, c.rtol, c.rtol * 1e-3, c.rtol * 5.0, 100, c.order};
+      CvodeOptions o{c.method, c.rtol, c.rtol * 1e-3, c.rtol * 5.0, 100, c.order, 0.0, c.stald};
       CvodeDynamics cv(body, o, [&](const Dofs& u) { return tangent_stiffness(body, u); });
       Eigen::MatrixXd h;
       try {
@@ -238,7 +243,7 @@ int main(int argc, char** argv) {
   app->add_option("--sweep-from", p.sweep_from, "Smallest dt / dt_crit of the sweep")->check(CLI::Range(0.01, 2.0));
   app->add_option("--sweep-to", p.sweep_to, "Largest dt / dt_crit of the sweep")->check(CLI::Range(0.01, 3.0));
   app->add_option("--sweep-step", p.sweep_step, "Step of dt / dt_crit in the sweep")->check(CLI::Range(1e-4, 1.0));
-  app->add_option("--sweep-steps", p.sweep_steps, "Time steps of each sweep run")->check(CLI::Range(100L, 10000000L));
+  app->add_option("--sweep-time", p.sweep_time, "End time of each sweep run [dt_crit]")->check(CLI::Range(100.0, 1e7));
   app->add_option("--bisection-steps", p.bisection_steps, "Time steps of each bisection run")
       ->check(CLI::Range(100L, 10000000L));
   app->add_option("--stiff-begin", p.stiff_begin, "Start of the stiff segment [m]")->check(CLI::Range(0.0, 1.0));

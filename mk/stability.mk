@@ -1,0 +1,15 @@
+# stability: explicit time-step limits, a stiff rod, fitting extremes (issue 5).
+STUDIES += stability
+STAB_DATA := reports/data/stability
+STAB_CSV  := $(addprefix $(STAB_DATA)/,sweep.csv limit.csv stiff.csv fitting.csv)
+STAB_FIGS := $(addprefix reports/figures/stability_,sweep.png stiff.png ls_degree.png)
+FIGURES   += $(STAB_FIGS)
+
+$(STAB_CSV) &: $(BIN)/stability
+	$(BIN)/stability --out $(STAB_DATA)
+
+reports/figures/stability_%.png: reports/stability/%.gp reports/common.gp $(STAB_CSV)
+	@mkdir -p reports/figures
+	gnuplot -e "data='$(STAB_DATA)'; out='$@'" $<
+
+stability-figures: $(STAB_FIGS)
