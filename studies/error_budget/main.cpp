@@ -164,6 +164,8 @@ void ErrorBudgetStudy::setup() {
   p_.rod.validate();
   require(p_.steps > 0 && p_.dt > 0.0, "--steps and --dt must be positive, got {} and {}", p_.steps, p_.dt);
   require(!p_.probes.empty(), "--probes: at least one probe is needed");
+  for (double x : p_.probes)
+    require(x >= 0.0 && x <= p_.rod.length(), "--probes: x = {} m lies outside the rod [0, {}] m", x, p_.rod.length());
   p_.scaling_steps = std::min(p_.scaling_steps, p_.steps);
   fits_ = make_fits(p_.rod, p_.mls_degree, p_.ls_degree, parse_ls_solver(p_.ls_solver));
   analytic_ = analytic_nodes(p_.rod, fits_, p_.steps);

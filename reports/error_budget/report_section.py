@@ -1,0 +1,86 @@
+"""REPORT.md section for error_budget (issue 5): the rod's error split into model, time and fit."""
+
+PARTS = ["model_space", "model_nodal", "reconstruction", "time_verlet", "time_euler", "total"]
+DISCS = [("pd", "PD"), ("fem_lumped", "FEM lumped"), ("fem_consistent", "FEM consistent")]
+
+
+def section(ctx):
+    d = ctx.data / "error_budget"
+    budget = ctx.table(d / "budget.csv")
+    scaling = ctx.table(d / "scaling.csv")
+    notes = [ln[1:].strip() for ln in (d / "budget.csv").read_text().splitlines()[1:3]]
+
+    def part(disc, probe, method, name, key="rms_err_m"):
+        row = next(r for r in budget if r["discretisation"] == disc and r["probe_x_m"] == probe
+                   and r["method"] == method and r["part"] == name)
+        return float(row[key])
+
+    probes = sorted({r["probe_x_m"] for r in budget})
+    rows = []
+    for disc, label in DISCS:
+        for p in probes:
+            rows.append([label, p] + [f"{ctx.num(part(disc, p, 'mls', n))} / {ctx.num(part(disc, p, 'mls', n, 'max_abs_err_m'))}"
+                                      for n in PARTS])
+    methods = [[m] + [ctx.num(part("pd", "0.4995", m, n)) for n in PARTS] for m in ("nearest_node", "ls", "mls")]
+    sc = [[r["sweep"], r["discretisation"], r["part"], ctx.num(r["dx_m"]) if r["sweep"] == "dx" else "",
+           ctx.num(r["dt_s"]) if r["sweep"] == "dt" else "", r["degree"], r["method"], ctx.num(r["rms_err_m"]),
+           ctx.num(r["max_abs_err_m"]), ctx.num(r["observed_order"]) if r["observed_order"] else
+           (f"x{float(r['ratio_to_previous']):.2f}" if r["ratio_to_previous"] else "")]
+          for r in scaling if r["probe_x_m"] == "0.4995"]
+    pd_model, fem_model = part("pd", "0.4995", "mls", "model_space"), part("fem_lumped", "0.4995", "mls", "model_space")
+    verlet, recon = part("pd", "0.4995", "mls", "time_verlet"), part("pd", "0.4995", "mls", "reconstruction")
+    return f"""## Error budget of the rod (issue 5; paper Sec. 4.2, Figs. 4-5)
+
+Command: `build/bin/error_budget` (data: `reports/data/error_budget/`; provenance
+`{ctx.provenance(d / 'budget.csv')[:110]}...`).
+
+Every fit is linear in the nodal values, so one set of weights applied to different nodal fields
+splits the error at a probe exactly: **model + space** = fit of the exact-in-time nodal values minus
+Eq. 30 at the probe; **model at nodes** = fit of (exact-in-time minus analytic nodal values);
+**reconstruction** = fit of the analytic nodal values minus Eq. 30; **time** = fit of the Verlet
+(semi-implicit Euler) values minus fit of the exact-in-time values; **total** = fit of the Verlet values
+minus Eq. 30, i.e. what `rod_vibration` reports. As vectors over the 25001 steps, model + space =
+model at nodes + reconstruction and total = model + space + time (Verlet). The FEM rows are linear
+finite elements on the same nodes (x = 0 fixed, the 1000 PD points, x = L free), the classical curve
+ANSYS gives in the paper; their explicit runs use dt / 2 (lumped) and dt / 4 (consistent), the
+largest halvings of 1.95e-7 s below Irons' element bound.
+
+- {notes[0]}
+- {notes[1]}
+
+RMS / max error [m] over the run, MLS fit (degree 2, cubic spline, R = delta):
+
+{ctx.markdown_table(["rod", "probe x [m]"] + [n.replace("_", " ") for n in PARTS], rows)}
+
+The three fits at x = 0.4995 m (PD, RMS [m]):
+
+{ctx.markdown_table(["fit"] + [n.replace("_", " ") for n in PARTS], methods)}
+
+- The PD model and its discretisation dominate: {ctx.num(pd_model)} m RMS at x = 0.4995 m, against
+  {ctx.num(verlet)} m for velocity Verlet at the paper's step and {ctx.num(recon)} m for the MLS
+  reconstruction. Verlet's error partly cancels the PD dispersion, so the total is slightly below
+  the model error alone.
+- Linear FEM on the same nodes is {pd_model / fem_model:.0f} times closer to Eq. 30 than PD
+  ({ctx.num(fem_model)} m): the PD error grows linearly in time (each reflection at the ends, where
+  the surface-corrected points are up to 2x stiffer, delays the wave; see the figure), and it
+  falls at first order in dx.
+
+Scaling at x = 0.4995 m: dx halved with delta = 3.015 dx (the PD and FEM model error and the
+reconstruction over the run, exact in time by the modal solution); dt halved (Verlet and Euler
+against CVODE over the first 2500 steps); basis degree raised (reconstruction alone; ratios to the
+previous degree). Order = log2 of the ratio of successive RMS errors:
+
+{ctx.markdown_table(["sweep", "rod", "part", "dx [m]", "dt [s]", "degree", "fit", "RMS [m]", "max [m]", "order (ratio)"], sc)}
+
+- Model + space falls at first order in dx for both PD and FEM (the kinks of the released shape
+  limit both); velocity Verlet is second order only once omega_max dt < ~0.05 (dt/16: the coarse
+  steps are not asymptotic, as in `cvode_rod`), semi-implicit Euler first order throughout.
+- Raising the MLS degree from 1 to 2 cuts the reconstruction error by about 3; at a node-centred
+  probe (x = 0.4995) degree 3 equals degree 2 (symmetric nodes: the odd term does not change the value).
+
+{ctx.figure("error_budget_parts.png", "The error budget at x = 0.4995 m: PD against linear FEM on the same nodes")}
+
+{ctx.figure("error_budget_scaling.png", "Observed orders: dx halved (left), dt halved (right)")}
+
+{ctx.figure("error_budget_fig5_fem.png", "Fig. 5 with the classical curve: PD and FEM (MLS fits) at x = 0.4991 m against Eq. 30")}
+"""
