@@ -27,6 +27,13 @@ def section(ctx):
            ctx.num(r["max_abs_err_m"]), ctx.num(r["observed_order"]) if r["observed_order"] else
            (f"x{float(r['ratio_to_previous']):.2f}" if r["ratio_to_previous"] else "")]
           for r in scaling if r["probe_x_m"] == "0.4995"]
+    plate = ctx.table(d / "plate.csv")
+    pparts = ["model_space", "model_nodal", "reconstruction", "solver_adr", "total"]
+    prow = []
+    for key in sorted({(r["probe_x_m"], r["probe_y_m"], r["quantity"]) for r in plate}):
+        got = {r["part"]: r for r in plate if (r["probe_x_m"], r["probe_y_m"], r["quantity"]) == key}
+        prow.append([f"({key[0]}, {key[1]})", key[2]] +
+                    [f"{ctx.num(got[n]['error_m'])} ({float(got[n]['rel_err']):.1e})" for n in pparts])
     pd_model, fem_model = part("pd", "0.4995", "mls", "model_space"), part("fem_lumped", "0.4995", "mls", "model_space")
     verlet, recon = part("pd", "0.4995", "mls", "time_verlet"), part("pd", "0.4995", "mls", "reconstruction")
     return f"""## Error budget of the rod (issue 5; paper Sec. 4.2, Figs. 4-5)
@@ -77,6 +84,20 @@ previous degree). Order = log2 of the ratio of successive RMS errors:
   steps are not asymptotic, as in `cvode_rod`), semi-implicit Euler first order throughout.
 - Raising the MLS degree from 1 to 2 cuts the reconstruction error by about 3; at a node-centred
   probe (x = 0.4995) degree 3 equals degree 2 (symmetric nodes: the odd term does not change the value).
+
+### The plate (paper Sec. 4.3): ADR, the direct static solve and the fit
+
+The plate is static, so the split uses the direct static solve (`solve_static`, Newton with sparse
+Cholesky: the exact solution of the same PD equations) in the place of the exact-in-time values and
+the paper's 3000 ADR steps in the place of the time integration. MLS degree 2, cubic spline, R = delta.
+Error [m] (relative to Eq. 31):
+
+{ctx.markdown_table(["probe (x, y) [m]", "quantity"] + [n.replace("_", " ") for n in pparts], prow)}
+
+- Eq. 31 is linear, so the quadratic MLS reproduces it exactly (reconstruction at rounding level)
+  and ADR has converged to the direct solution (solver part ~1e-13 relative): the plate's whole
+  error is the PD model and its discretisation (surface effect; the paper's 1% in u_x, larger in
+  u_y near the edge).
 
 {ctx.figure("error_budget_parts.png", "The error budget at x = 0.4995 m: PD against linear FEM on the same nodes")}
 

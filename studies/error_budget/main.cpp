@@ -14,6 +14,9 @@
 // solution (time/modal.hpp); the modal solution for the FEM rods and the dx sweep, where Adams
 // would take minutes (its step is bound to ~0.15/omega_max and the FEM's omega_max is 2-3.5 times
 // the PD's); reference/data/cvode_fem_rod holds the CVODE FEM histories that confirm it.
+// The plate (Sec. 4.3, scenes/plate.hpp) is static: the same split with the direct static solve
+// (pd/static_solution.hpp, Newton + sparse Cholesky) as the exact solution of the PD equations and
+// the paper's 3000 ADR steps in the place of the time integration (solver_adr).
 //
 // Sample runs:
 //   build/bin/error_budget
@@ -27,6 +30,8 @@
 //                (checked against reference/data/cvode_rod and cvode_fem_rod)
 //   scaling.csv  sweep,discretisation,method,probe_x_m,part,dx_m,dt_s,degree,rms_err_m,max_abs_err_m,
 //                ratio_to_previous,observed_order (observed_order = log2 ratio for dx and dt halved)
+//   plate.csv    probe_x_m,probe_y_m,quantity,part,error_m,rel_err (MLS degree 2, cubic spline, R = delta;
+//                rel_err = error / Eq. 31; parts model_space, model_nodal, reconstruction, solver_adr, total)
 
 #include <cmath>
 #include <array>
@@ -39,8 +44,11 @@
 #include "pdmls/fit/nodal_weights.hpp"
 #include "pdmls/io/cli.hpp"
 #include "pdmls/io/output_files.hpp"
+#include "pdmls/pd/static_solution.hpp"
 #include "pdmls/pd/stiffness.hpp"
+#include "pdmls/scenes/plate.hpp"
 #include "pdmls/scenes/rod.hpp"
+#include "pdmls/time/adaptive_dynamic_relaxation.hpp"
 #include "pdmls/time/cvode.hpp"
 #include "pdmls/time/explicit_dynamics.hpp"
 #include "pdmls/time/modal.hpp"
@@ -54,6 +62,7 @@ struct Params {
   double dt = 1.95e-7;  // [s], rod_vibration's step
   long steps = 25000;
   std::vector<double> probes{0.4991, 0.4995, 0.4997};
+  std::vector<double> plate_probes{0.253, 0.123, 0.495, 0.005};  // x1,y1,x2,y2 [m] (paper; NOTES)
   int mls_degree = 2;
   std::string weight = "cubic-spline";
   double radius_factor = 1.0;
@@ -107,6 +116,7 @@ class ErrorBudgetStudy {
   void dx_sweep();
   void dt_sweep(const Body<1>& body, const Eigen::MatrixXd& exact_in_time);
   void degree_sweep();
+  void plate_budget();
   void scaling_row(const std::string& sweep, const std::string& disc, const std::string& method, double x,
                    const std::string& part, double dx, double dt, std::optional<double> degree, ErrorStats e,
                    std::optional<ErrorStats> previous, bool halving);
@@ -115,6 +125,7 @@ class ErrorBudgetStudy {
   ProbeFits fits_;
   Eigen::MatrixXd analytic_;  // analytic nodal history at fits_.nodes
   CsvTable budget_, scaling_;
+  CsvTable plate_{{"probe_x_m", "probe_y_m", "quantity", "part", "error_m", "rel_err"}};
   std::vector<std::string> notes_;
   double modal_diff_ = 0.0;
   std::map<std::string, std::vector<double>> finest_order_;  // "sweep/discretisation/part" -> per probe
@@ -252,10 +263,40 @@ void ErrorBudgetStudy::run() {
   notes_.push_back("fem exact in time: modal superposition (time/modal.hpp); explicit FEM runs at dt / 2^k below "
                    "Irons' element bound");
   start = wall_seconds();
+  plate_budget();
+  fmt::print("plate: ADR + direct solve + fits in {:.2f} s\n", wall_seconds() - start);
+  start = wall_seconds();
   dt_sweep(body, pd_exact);
   degree_sweep();
   dx_sweep();
   fmt::print("sweeps in {:.2f} s\n", wall_seconds() - start);
+}
+
+// The plate: ADR (3000 steps, the paper) and the direct static solve of the same PD equations,
+// both fitted by MLS at the probes, against Eq. 31; the fit of Eq. 31's nodal values alone.
+void ErrorBudgetStudy::plate_budget() {
+  const PlateScene plate;
+  const Body<2> body = plate.body();
+  Dofs adr = Dofs::Zero(body.dofs());
+  (void)relax(body, adr, AdrOptions{.max_steps = 3000, .tol = 0.0, .dt = 1.0, .mass = plate.adr_mass(1.0)},
+              [](long, const Dofs&, double) {});
+  const StaticSolution direct = solve_static(body);
+  const Dofs exact = plate.analytic_displacement();
+  const Mls<2> mls(body.points(), MlsOptions{.degree = 2, .weight = Weight::parse("cubic-spline"), .radius = plate.horizon()});
+  for (std::size_t k = 0; k + 1 < p_.plate_probes.size(); k += 2) {
+    const Vec<2> x(p_.plate_probes[k], p_.plate_probes[k + 1]);
+    require(plate.contains(x), "--plate-probes: ({}, {}) m lies outside the plate", x[0], x[1]);
+    const ShapeFunctions<2> sf = mls.shape_functions(x);
+    const Vec<2> e = plate.analytic().displacement(x), fit_direct = sf.vector_value(direct.u);
+    const std::vector<std::pair<const char*, Vec<2>>> parts{{"model_space", fit_direct - e},
+                                                            {"model_nodal", sf.vector_value(direct.u - exact)},
+                                                            {"reconstruction", sf.vector_value(exact) - e},
+                                                            {"solver_adr", sf.vector_value(adr) - fit_direct},
+                                                            {"total", sf.vector_value(adr) - e}};
+    for (const auto& [part, err] : parts)
+      for (int d = 0; d < 2; ++d)
+        plate_.row() << x[0] << x[1] << (d == 0 ? "ux" : "uy") << part << err[d] << err[d] / e[d];
+  }
 }
 
 void ErrorBudgetStudy::scaling_row(const std::string& sweep, const std::string& disc, const std::string& method,
@@ -377,6 +418,7 @@ void ErrorBudgetStudy::output_results(const Provenance& provenance) {
   out.add("nodes.csv", nodes.str(prov));
   out.add("history.csv", history.str(prov));
   out.add("scaling.csv", scaling_.str(prov));
+  out.add("plate.csv", plate_.str(prov));
   for (const auto& path : out.commit()) fmt::print("wrote {}\n", path.string());
 
   // Self-check: CVODE agrees with the modal solution to 1e-7 eps0 L (1e-10 m: 25x below the smallest
@@ -419,6 +461,7 @@ int main(int argc, char** argv) {
   app->add_option("--ls-degree", p.ls_degree, "LS polynomial degree")->check(CLI::Range(0, 10));
   app->add_option("--ls-solver", p.ls_solver, "LS solver: normal-equations (paper) or mapped-qr")
       ->check(CLI::IsMember({"normal-equations", "mapped-qr"}));
+  app->add_option("--plate-probes", p.plate_probes, "Plate probe points x1,y1,x2,y2,... [m]")->delimiter(',');
   app->add_option("--rtol", p.cvode.rtol, "CVODE relative tolerance of the PD reference")->check(CLI::Range(1e-14, 1e-4));
   app->add_option("--scaling-steps", p.scaling_steps, "Steps of the dt sweep")->check(CLI::Range(1L, 10000000L));
   app->add_option("--dx-levels", p.dx_levels, "dx sweep: 4 dx / 2^k, k < levels")->check(CLI::Range(1, 5));

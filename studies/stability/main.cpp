@@ -6,8 +6,8 @@
 //    and the first unstable dt, 20000-step runs) against Silling-Askari's dt_crit, the paper's formula
 //    and the exact limit 2 / omega_max of the linear stiffness.
 // 2. A stiff rod: the segment [0.25, 0.35] m is 1e4 times stiffer (BodySetup::micromodulus_scale),
-//    released from its static sag under a uniform body force (so the stiff segment starts at rest in
-//    equilibrium); 2000 outputs of 1.95e-7 s. Velocity Verlet (at 0.9 dt_crit, and at the paper's dt)
+//    released from its static sag under a uniform body force (pd/static_solution.hpp; so the stiff
+//    segment starts at rest in equilibrium); 2000 outputs of 1.95e-7 s. Velocity Verlet (at 0.9 dt_crit, and at the paper's dt)
 //    against CVODE BDF (orders <= 2 and <= 5, the latter also with stability limit detection) and
 //    Adams, at most 100 internal steps per output (Verlet needs 74): steps, right-hand sides,
 //    Jacobians, wall time and the max nodal error against the modal solution. Correct means within
@@ -29,13 +29,13 @@
 
 #include <cmath>
 
-#include <Eigen/SparseCholesky>
 #include <fmt/format.h>
 
 #include "outcome.hpp"
 #include "pdmls/core/timer.hpp"
 #include "pdmls/io/cli.hpp"
 #include "pdmls/io/output_files.hpp"
+#include "pdmls/pd/static_solution.hpp"
 #include "pdmls/pd/stiffness.hpp"
 #include "pdmls/scenes/rod.hpp"
 #include "pdmls/time/cvode.hpp"
@@ -135,28 +135,6 @@ void StabilityStudy::run_time_step() {
   }
 }
 
-// The static sag K u = V b (fixed points held at 0): the stiff rod's initial state.
-Dofs static_sag(const Body<1>& body, double b) {
-  const LinearSystem sys = linear_system(body);
-  const auto n = static_cast<Eigen::Index>(sys.free_dofs.size());
-  std::vector<Eigen::Index> row(static_cast<std::size_t>(body.dofs()), -1);
-  for (Eigen::Index r = 0; r < n; ++r) row[sys.free_dofs[r]] = r;
-  std::vector<Eigen::Triplet<double>> t;
-  for (Eigen::Index c = 0; c < sys.stiffness.outerSize(); ++c)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(sys.stiffness, c); it; ++it)
-      if (row[it.row()] >= 0 && row[it.col()] >= 0) t.emplace_back(row[it.row()], row[it.col()], it.value());
-  Eigen::SparseMatrix<double> K(n, n);
-  K.setFromTriplets(t.begin(), t.end());
-  Eigen::VectorXd load(n);
-  for (Eigen::Index r = 0; r < n; ++r) load[r] = body.volumes()[sys.free_dofs[r]] * b;
-  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(K);
-  if (ldlt.info() != Eigen::Success) fail_numerics("static_sag: the stiffness is not positive definite");
-  const Eigen::VectorXd uf = ldlt.solve(load);
-  Dofs u = Dofs::Zero(body.dofs());
-  for (Eigen::Index r = 0; r < n; ++r) u[sys.free_dofs[r]] = uf[r];
-  return u;
-}
-
 // 2. The stiff rod: the same histories from explicit and implicit integrators, against the modal solution.
 void StabilityStudy::run_stiff_rod() {
   BodySetup<1> setup = p_.rod.setup();
@@ -164,8 +142,14 @@ void StabilityStudy::run_stiff_rod() {
   for (std::size_t i = 0; i < setup.points.size(); ++i)
     if (setup.points[i][0] >= p_.stiff_begin && setup.points[i][0] <= p_.stiff_end)
       setup.micromodulus_scale[i] = p_.stiff_factor;
-  const Body<1> body(setup);
-  const Dofs u0 = static_sag(body, p_.body_force), v0 = Dofs::Zero(body.dofs());
+  Body<1> body(setup);
+  for (int i = p_.rod.first_real(); i < body.size(); ++i) body.set_body_force(i, Vec<1>(p_.body_force));
+  // Newton on the tangent (one step for the linear rod). The residual floor is ~1e-7 of the load: inside
+  // the stiff segment bond elongations are 1e-7 of |xi| and lose digits in forces().
+  const StaticSolution sag = solve_static(body, StaticOptions{.max_iterations = 5, .tol = 1e-6});
+  if (!sag.converged) fail_numerics("stiff rod: the static sag did not converge (residual {:.3g})", sag.residual);
+  for (int i = p_.rod.first_real(); i < body.size(); ++i) body.set_body_force(i, Vec<1>(0.0));  // released
+  const Dofs u0 = sag.u, v0 = Dofs::Zero(body.dofs());
   std::vector<Eigen::Index> dofs;
   for (int i = p_.rod.first_real(); i < body.size(); i += 5) dofs.push_back(i);
   const Eigen::MatrixXd exact = ModalDynamics(linear_system(body)).solution(u0, v0, dofs).history(p_.dt_out, p_.outputs);

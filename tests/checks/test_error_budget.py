@@ -113,6 +113,24 @@ def test_observed_orders(out):
     assert deg[("mls", "2")] < 0.5 * deg[("mls", "1")]
 
 
+def test_plate_split(out):
+    t = Table(out / "plate.csv")
+    assert_provenance(t, "error_budget")
+    got = {(r[0], r[1], r[2], r[3]): (float(r[4]), float(r[5])) for r in t.rows}
+    keys = {k[:3] for k in got}
+    assert len(keys) == 4  # two probes, u_x and u_y
+    for k in keys:
+        err = {part: got[k + (part,)][0] for part in ("model_space", "model_nodal", "reconstruction", "solver_adr", "total")}
+        rel = {part: got[k + (part,)][1] for part in ("model_space", "reconstruction", "solver_adr", "total")}
+        # Eq. 31 is linear: the quadratic MLS reproduces it (an identity), so reconstruction is rounding
+        assert abs(rel["reconstruction"]) < 1e-12, (k, rel)
+        assert abs(rel["solver_adr"]) < 1e-9, (k, rel)  # 3000 ADR steps have converged to the direct solve
+        assert abs(err["total"] - err["model_space"] - err["solver_adr"]) <= 1e-12 * abs(err["total"]), (k, err)
+        assert abs(err["model_space"] - err["model_nodal"] - err["reconstruction"]) <= 1e-12 * abs(err["model_space"])
+    # the paper's probe: u_x about 0.35% below Eq. 31 (NOTES: centreline errors ~1%)
+    assert abs(got[("0.253", "0.123", "ux", "total")][1]) < 0.01
+
+
 def test_budget_matches_the_regression_copy(out, refresh):
     got = Table(out / "budget.csv")
     if refresh:
