@@ -20,7 +20,7 @@
 //
 // Sample runs:
 //   build/bin/error_budget
-//   build/bin/error_budget --steps 2500 --dx-levels 3 --out /tmp/budget
+//   build/bin/error_budget --steps 2500 --dx-levels 4 --out /tmp/budget   (dx down to 0.5 mm)
 //
 // Outputs (folder --out, default reports/data/error_budget):
 //   budget.csv   discretisation,probe_x_m,method,part,dt_s,rms_err_m,max_abs_err_m (errors over all steps)
@@ -34,68 +34,27 @@
 //                rel_err = error / Eq. 31; parts model_space, model_nodal, reconstruction, solver_adr, total)
 
 #include <cmath>
-#include <array>
-#include <map>
-#include <set>
 
 #include <fmt/format.h>
 
+#include "budget.hpp"
 #include "pdmls/core/timer.hpp"
-#include "pdmls/fit/nodal_weights.hpp"
 #include "pdmls/io/cli.hpp"
 #include "pdmls/io/output_files.hpp"
 #include "pdmls/pd/static_solution.hpp"
 #include "pdmls/pd/stiffness.hpp"
 #include "pdmls/scenes/plate.hpp"
-#include "pdmls/scenes/rod.hpp"
 #include "pdmls/time/adaptive_dynamic_relaxation.hpp"
-#include "pdmls/time/cvode.hpp"
 #include "pdmls/time/explicit_dynamics.hpp"
 #include "pdmls/time/modal.hpp"
 
-using namespace pdmls;
+using namespace error_budget;
 
 namespace {
 
-struct Params {
-  RodScene rod;
-  double dt = 1.95e-7;  // [s], rod_vibration's step
-  long steps = 25000;
-  std::vector<double> probes{0.4991, 0.4995, 0.4997};
-  std::vector<double> plate_probes{0.253, 0.123, 0.495, 0.005};  // x1,y1,x2,y2 [m] (paper; NOTES)
-  int mls_degree = 2;
-  std::string weight = "cubic-spline";
-  double radius_factor = 1.0;
-  int ls_degree = 2;
-  std::string ls_solver = "normal-equations";
-  CvodeOptions cvode{CvodeMethod::adams, 1e-10, 5e-14, 5e-10};
-  long scaling_steps = 2500;  // outputs of the dt sweep
-  int dx_levels = 3;          // dx = 4, 2, 1 mm (the scene's dx times 4 / 2^k; 4 levels add 0.5 mm, +10 s)
-  int dt_levels = 6;          // dt / 2^k, k < dt_levels
-  std::string out = "reports/data/error_budget";
-};
-
-struct ErrorStats {
-  double rms = 0.0, max = 0.0;
-};
-ErrorStats stats(const Eigen::VectorXd& e) { return {std::sqrt(e.squaredNorm() / e.size()), e.cwiseAbs().maxCoeff()}; }
-
-// The nearest node, LS and MLS fits (rod_vibration's settings) at every probe, on one rod's real nodes.
-struct ProbeFits {
-  std::vector<std::array<NodalWeights, 3>> fits;  // per probe: nearest_node, ls, mls
-  std::vector<int> nodes;                         // real nodes any fit uses, ascending
-  std::map<int, Eigen::Index> column;             // node -> column in a recorded history
-  [[nodiscard]] Eigen::VectorXd apply(const Eigen::MatrixXd& h, const NodalWeights& w) const {
-    Eigen::VectorXd v = Eigen::VectorXd::Zero(h.rows());
-    for (std::size_t k = 0; k < w.node.size(); ++k) v += w.weight[static_cast<Eigen::Index>(k)] * h.col(column.at(w.node[k]));
-    return v;
-  }
-};
-constexpr std::array<const char*, 3> kMethods{"nearest_node", "ls", "mls"};
-
 class ErrorBudgetStudy {
  public:
-  explicit ErrorBudgetStudy(const Params& p) : p_(p), budget_(budget_columns()), scaling_(scaling_columns()) {}
+  explicit ErrorBudgetStudy(const Params& p) : p_(p), budget_(budget_columns()) {}
   void setup();
   void run();
   void output_results(const Provenance& provenance);
@@ -104,71 +63,22 @@ class ErrorBudgetStudy {
   static std::vector<std::string> budget_columns() {
     return {"discretisation", "probe_x_m", "method", "part", "dt_s", "rms_err_m", "max_abs_err_m"};
   }
-  static std::vector<std::string> scaling_columns() {
-    return {"sweep", "discretisation", "method", "probe_x_m", "part", "dx_m", "dt_s", "degree",
-            "rms_err_m", "max_abs_err_m", "ratio_to_previous", "observed_order"};
-  }
-  [[nodiscard]] ProbeFits make_fits(const RodScene& rod, int mls_degree, int ls_degree, LsSolver solver) const;
-  [[nodiscard]] Eigen::MatrixXd analytic_nodes(const RodScene& rod, const ProbeFits& f, long outputs) const;
-  [[nodiscard]] Eigen::VectorXd analytic_probe(const RodScene& rod, double x, long outputs) const;
   void budget_rows(const std::string& disc, const Eigen::MatrixXd& exact_in_time, const Eigen::MatrixXd& verlet,
                    const Eigen::MatrixXd& euler, double dt);
-  void dx_sweep();
-  void dt_sweep(const Body<1>& body, const Eigen::MatrixXd& exact_in_time);
-  void degree_sweep();
   void plate_budget();
-  void scaling_row(const std::string& sweep, const std::string& disc, const std::string& method, double x,
-                   const std::string& part, double dx, double dt, std::optional<double> degree, ErrorStats e,
-                   std::optional<ErrorStats> previous, bool halving);
 
   Params p_;
   ProbeFits fits_;
   Eigen::MatrixXd analytic_;  // analytic nodal history at fits_.nodes
-  CsvTable budget_, scaling_;
+  CsvTable budget_;
+  std::optional<Scaling> scaling_;
   CsvTable plate_{{"probe_x_m", "probe_y_m", "quantity", "part", "error_m", "rel_err"}};
   std::vector<std::string> notes_;
   double modal_diff_ = 0.0;
-  std::map<std::string, std::vector<double>> finest_order_;  // "sweep/discretisation/part" -> per probe
   std::vector<std::pair<double, double>> pd_recon_model_;     // MLS: (reconstruction, model_space) RMS per probe
   std::vector<std::pair<std::string, Eigen::VectorXd>> history_;  // MLS fits over time, per probe
   std::vector<std::pair<std::string, Eigen::MatrixXd>> exact_;    // exact-in-time nodal histories
 };
-
-ProbeFits ErrorBudgetStudy::make_fits(const RodScene& rod, int mls_degree, int ls_degree, LsSolver solver) const {
-  const Points<1> nodes = rod.real_points();
-  MlsOptions o;
-  o.degree = mls_degree;
-  o.weight = Weight::parse(p_.weight);
-  o.radius = p_.radius_factor * rod.horizon();
-  const Mls<1> mls(nodes, o);
-  ProbeFits f;
-  std::set<int> used;
-  for (double x : p_.probes) {
-    const Vec<1> px(x);
-    const auto window = window_nodes(nodes, px, o.radius);
-    f.fits.push_back({nearest_node_weights(nodes, px), least_squares_weights(nodes, window, px, ls_degree, solver),
-                      mls_weights(mls, px)});
-    for (const auto& w : f.fits.back()) {
-      if (w.status != FitStatus::ok)
-        fail_numerics("fit at x = {} m is {} (condition {:.3g}): change the fit options", x, to_string(w.status),
-                      w.condition);
-      used.insert(w.node.begin(), w.node.end());
-    }
-  }
-  f.nodes.assign(used.begin(), used.end());
-  for (std::size_t c = 0; c < f.nodes.size(); ++c) f.column[f.nodes[c]] = static_cast<Eigen::Index>(c);
-  return f;
-}
-
-Eigen::MatrixXd ErrorBudgetStudy::analytic_nodes(const RodScene& rod, const ProbeFits& f, long outputs) const {
-  std::vector<double> x;
-  for (int j : f.nodes) x.push_back((j + 0.5) * rod.dx);
-  return rod.analytic().history(x, p_.dt, outputs);
-}
-
-Eigen::VectorXd ErrorBudgetStudy::analytic_probe(const RodScene& rod, double x, long outputs) const {
-  return rod.analytic().history({x}, p_.dt, outputs).col(0);
-}
 
 // 1. The fits at the probes (geometry only) and the analytic values at their nodes.
 void ErrorBudgetStudy::setup() {
@@ -178,8 +88,9 @@ void ErrorBudgetStudy::setup() {
   for (double x : p_.probes)
     require(x >= 0.0 && x <= p_.rod.length(), "--probes: x = {} m lies outside the rod [0, {}] m", x, p_.rod.length());
   p_.scaling_steps = std::min(p_.scaling_steps, p_.steps);
-  fits_ = make_fits(p_.rod, p_.mls_degree, p_.ls_degree, parse_ls_solver(p_.ls_solver));
-  analytic_ = analytic_nodes(p_.rod, fits_, p_.steps);
+  fits_ = make_fits(p_, p_.rod, p_.mls_degree, p_.ls_degree, parse_ls_solver(p_.ls_solver));
+  analytic_ = analytic_nodes(p_, p_.rod, fits_, p_.steps);
+  scaling_.emplace(p_, fits_);
 }
 
 // Rows of budget.csv for one discretisation (histories at fits_.nodes).
@@ -187,7 +98,7 @@ void ErrorBudgetStudy::budget_rows(const std::string& disc, const Eigen::MatrixX
                                    const Eigen::MatrixXd& verlet, const Eigen::MatrixXd& euler, double dt) {
   exact_.emplace_back(disc, exact_in_time);
   for (std::size_t k = 0; k < p_.probes.size(); ++k) {
-    const Eigen::VectorXd u = analytic_probe(p_.rod, p_.probes[k], p_.steps);
+    const Eigen::VectorXd u = analytic_probe(p_, p_.rod, p_.probes[k], p_.steps);
     for (std::size_t m = 0; m < 3; ++m) {
       const NodalWeights& w = fits_.fits[k][m];
       const Eigen::VectorXd exact_fit = fits_.apply(exact_in_time, w), verlet_fit = fits_.apply(verlet, w);
@@ -266,9 +177,9 @@ void ErrorBudgetStudy::run() {
   plate_budget();
   fmt::print("plate: ADR + direct solve + fits in {:.2f} s\n", wall_seconds() - start);
   start = wall_seconds();
-  dt_sweep(body, pd_exact);
-  degree_sweep();
-  dx_sweep();
+  scaling_->dt_sweep(body, pd_exact);
+  scaling_->degree_sweep();
+  scaling_->dx_sweep();
   fmt::print("sweeps in {:.2f} s\n", wall_seconds() - start);
 }
 
@@ -299,100 +210,6 @@ void ErrorBudgetStudy::plate_budget() {
   }
 }
 
-void ErrorBudgetStudy::scaling_row(const std::string& sweep, const std::string& disc, const std::string& method,
-                                   double x, const std::string& part, double dx, double dt,
-                                   std::optional<double> degree, ErrorStats e, std::optional<ErrorStats> previous,
-                                   bool halving) {
-  std::optional<double> ratio, order;
-  if (previous) ratio = previous->rms / e.rms;
-  if (ratio && halving) order = std::log2(*ratio);
-  if (order) {  // the last level written is the finest
-    auto& finest = finest_order_[sweep + "/" + disc + "/" + part];
-    if (finest.size() == p_.probes.size()) finest.clear();
-    finest.push_back(*order);
-  }
-  scaling_.row() << sweep << disc << method << x << part << dx << dt << degree << e.rms << e.max << ratio << order;
-}
-
-// dt halved: Verlet and semi-implicit Euler against CVODE, MLS at each probe, over the first scaling_steps outputs.
-void ErrorBudgetStudy::dt_sweep(const Body<1>& body, const Eigen::MatrixXd& exact_in_time) {
-  std::vector<Eigen::Index> dofs;
-  for (int j : fits_.nodes) dofs.push_back(p_.rod.first_real() + j);
-  const Eigen::MatrixXd exact = exact_in_time.topRows(p_.scaling_steps + 1);
-  for (Scheme scheme : {Scheme::velocity_verlet, Scheme::semi_implicit_euler}) {
-    std::vector<std::optional<ErrorStats>> previous(p_.probes.size());
-    for (int level = 0; level < p_.dt_levels; ++level) {
-      const long refine = 1L << level;
-      Dofs u = p_.rod.initial_displacement(), v = Dofs::Zero(body.dofs());
-      DynamicsOptions o{scheme, p_.dt / static_cast<double>(refine), p_.scaling_steps * refine};
-      const Eigen::MatrixXd h = integrate_recording(body, u, v, o, dofs, refine).u;
-      for (std::size_t k = 0; k < p_.probes.size(); ++k) {
-        const NodalWeights& w = fits_.fits[k][2];
-        const ErrorStats e = stats(fits_.apply(h, w) - fits_.apply(exact, w));
-        scaling_row("dt", "pd", "mls", p_.probes[k], scheme == Scheme::velocity_verlet ? "time_verlet" : "time_euler",
-                    p_.rod.dx, o.dt, std::nullopt, e, previous[k], true);
-        previous[k] = e;
-      }
-    }
-  }
-}
-
-// Degree raised: the reconstruction error alone, MLS degree 1-3 and LS (mapped QR) degree 1-4, over the run.
-void ErrorBudgetStudy::degree_sweep() {
-  for (const char* method : {"mls", "ls"}) {
-    std::vector<std::optional<ErrorStats>> previous(p_.probes.size());
-    for (int degree = 1; degree <= (method == std::string("mls") ? 3 : 4); ++degree) {
-      const ProbeFits f = make_fits(p_.rod, std::min(degree, 3), degree, LsSolver::mapped_qr);
-      const Eigen::MatrixXd a = analytic_nodes(p_.rod, f, p_.steps);
-      for (std::size_t k = 0; k < p_.probes.size(); ++k) {
-        const NodalWeights& w = f.fits[k][method == std::string("mls") ? 2 : 1];
-        const ErrorStats e = stats(f.apply(a, w) - analytic_probe(p_.rod, p_.probes[k], p_.steps));
-        scaling_row("degree", "analytic", method, p_.probes[k], "reconstruction", p_.rod.dx, p_.dt, degree, e,
-                    previous[k], false);
-        previous[k] = e;
-      }
-    }
-  }
-}
-
-// dx halved (horizon delta = 3.015 dx shrinks with it): model_space of PD and lumped FEM and the
-// reconstruction, MLS at each probe, exact in time by the modal solution, over the run.
-void ErrorBudgetStudy::dx_sweep() {
-  std::map<std::string, std::vector<std::optional<ErrorStats>>> previous;
-  for (int level = 0; level < p_.dx_levels; ++level) {
-    RodScene rod = p_.rod;
-    rod.dx = p_.rod.dx * 4.0 / static_cast<double>(1 << level);
-    rod.points = static_cast<int>(std::lround(p_.rod.length() / rod.dx));
-    const ProbeFits f = make_fits(rod, p_.mls_degree, p_.ls_degree, LsSolver::mapped_qr);
-    const Eigen::MatrixXd a = analytic_nodes(rod, f, p_.steps);
-    std::vector<Eigen::Index> pd_dofs, fem_nodes;
-    for (int j : f.nodes) {
-      pd_dofs.push_back(rod.first_real() + j);
-      fem_nodes.push_back(j + 1);
-    }
-    const Body<1> body = rod.body();
-    const FemBar bar(rod.fem_setup(FemMass::lumped));
-    const std::map<std::string, Eigen::MatrixXd> fields{
-        {"pd", ModalDynamics(linear_system(body))
-                   .solution(rod.initial_displacement(), Dofs::Zero(body.dofs()), pd_dofs)
-                   .history(p_.dt, p_.steps)},
-        {"fem_lumped", ModalDynamics(bar.linear_system())
-                           .solution(rod.fem_initial_displacement(), Dofs::Zero(bar.dofs()), fem_nodes)
-                           .history(p_.dt, p_.steps)},
-        {"analytic", a}};
-    for (const auto& [disc, h] : fields) {
-      auto& prev = previous[disc];
-      prev.resize(p_.probes.size());
-      for (std::size_t k = 0; k < p_.probes.size(); ++k) {
-        const ErrorStats e = stats(f.apply(h, f.fits[k][2]) - analytic_probe(rod, p_.probes[k], p_.steps));
-        scaling_row("dx", disc, "mls", p_.probes[k], disc == "analytic" ? "reconstruction" : "model_space", rod.dx,
-                    p_.dt, std::nullopt, e, prev[k], true);
-        prev[k] = e;
-      }
-    }
-  }
-}
-
 // 3. Write both tables whole; print the budget at the middle probe.
 void ErrorBudgetStudy::output_results(const Provenance& provenance) {
   Provenance prov = provenance;
@@ -417,7 +234,7 @@ void ErrorBudgetStudy::output_results(const Provenance& provenance) {
   out.add("budget.csv", budget_.str(prov));
   out.add("nodes.csv", nodes.str(prov));
   out.add("history.csv", history.str(prov));
-  out.add("scaling.csv", scaling_.str(prov));
+  out.add("scaling.csv", scaling_->table.str(prov));
   out.add("plate.csv", plate_.str(prov));
   for (const auto& path : out.commit()) fmt::print("wrote {}\n", path.string());
 
@@ -431,8 +248,8 @@ void ErrorBudgetStudy::output_results(const Provenance& provenance) {
       {"dt/pd/time_verlet", {1.8, 2.2}}, {"dt/pd/time_euler", {0.8, 1.2}}, {"dx/pd/model_space", {0.8, 1.2}},
       {"dx/fem_lumped/model_space", {0.8, 1.2}}};
   for (const auto& [key, range] : expected) {
-    const auto it = finest_order_.find(key);
-    if (it == finest_order_.end()) continue;  // a sweep with one level has no order
+    const auto it = scaling_->finest_order.find(key);
+    if (it == scaling_->finest_order.end()) continue;  // a sweep with one level has no order
     for (double order : it->second) {
       ok = ok && order >= range.first && order <= range.second;
       fmt::print("  finest observed order {:<28} {:6.3f} (expected in [{}, {}])\n", key, order, range.first, range.second);
