@@ -3,6 +3,7 @@
 // (error within the stated tolerance), a clearly named refusal (a pdmls::Error or a fit status), or
 // a documented loss of accuracy (a finite answer whose error, given, exceeds the tolerance).
 
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -39,7 +40,7 @@ Outcome run_case(double tolerance, Attempt&& attempt) {
   }
 }
 
-/// Writes the FitStatus-based part of the fitting extremes table.
+/// The fitting extremes table (fitting_extremes.cpp).
 pdmls::CsvTable fitting_extremes();
 
 }  // namespace stability
