@@ -31,6 +31,7 @@
 #include "pdmls/core/error.hpp"
 #include "pdmls/core/timer.hpp"
 #include "pdmls/io/cli.hpp"
+#include "pdmls/io/cvode_options.hpp"
 #include "pdmls/io/output_files.hpp"
 #include "pdmls/scenes/rod.hpp"
 #include "pdmls/time/cvode.hpp"
@@ -185,11 +186,7 @@ int main(int argc, char** argv) {
   app->add_option("--steps", p.steps, "Number of output intervals")->check(CLI::Range(1L, 100000000L));
   app->add_option("--check-steps", p.check_steps, "Outputs over which the error and its order are measured")
       ->check(CLI::Range(1L, 100000000L));
-  app->add_option("--rtol", p.cvode.rtol, "CVODE relative tolerance")->check(CLI::Range(1e-15, 1e-2));
-  app->add_option("--atol-displacement", p.cvode.atol_displacement, "CVODE absolute tolerance on u [m]")
-      ->check(CLI::NonNegativeNumber);
-  app->add_option("--atol-velocity", p.cvode.atol_velocity, "CVODE absolute tolerance on v [m/s]")
-      ->check(CLI::NonNegativeNumber);
+  add_cvode_tolerance_options(*app, p.cvode);
   app->add_option("--probes", p.probes, "Probe positions x [m]; their neighbours are recorded")->delimiter(',');
   app->add_option("--radius-factor", p.radius_factor, "Record nodes within R = factor * delta of a probe")
       ->check(CLI::PositiveNumber);
