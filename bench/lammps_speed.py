@@ -1,10 +1,10 @@
 #!/usr/bin/python3
 """pdmls vs LAMMPS peri/pmb: nanoseconds per ordered bond, side by side on this machine (issue 8).
 
-    /usr/bin/python3 bench/lammps_speed.py [--repeat 5] [--out reports/data/lammps_compare/speed.csv]
+    /usr/bin/python3 bench/lammps_speed.py [--repeat 3] [--out reports/data/lammps_compare/speed.csv]
 
 Runs build/bin/lammps_compare (which runs LAMMPS, then pdmls, and checks that they agree) on the
-default 100 x 10 x 10 bar (1000 steps) and on a 200 x 20 x 20 bar (100 steps), each twice per
+default 100 x 10 x 10 bar (200 steps) and on a 200 x 20 x 20 bar (30 steps), each twice per
 repeat: pdmls on 1 OpenMP thread with LAMMPS serial, and pdmls on 2 threads (OMP_NUM_THREADS=2)
 with LAMMPS under `mpirun -np 2`. Times: pdmls's force evaluations (wall clock, inside the run),
 LAMMPS's `Pair` line (wall clock, its log); each per ordered bond and evaluation. Repeats are
@@ -29,7 +29,8 @@ import sys
 import tempfile
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-BARS = [("100,10,10", 1000), ("200,20,20", 100)]
+# Steps per run: enough force evaluations (~2e8 ordered bonds) for a stable per-bond time.
+BARS = [("100,10,10", 200), ("200,20,20", 30)]
 CONFIGS = [(1, 1), (2, 2)]  # (pdmls threads, LAMMPS ranks)
 
 
@@ -42,7 +43,7 @@ def timing(out):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--exe", default=str(ROOT / "build" / "bin" / "lammps_compare"))
     ap.add_argument("--out", default=str(ROOT / "reports" / "data" / "lammps_compare" / "speed.csv"))
     a = ap.parse_args()

@@ -40,6 +40,9 @@ def section(ctx):
     serial = [r for r in speed if r["workers"] == "1" and r["code"] == "pdmls"]
     best = min(float(r["speedup_best"]) for r in serial)
     cpu = min(float(r["speedup_cpu"]) for r in serial)
+    ns_min = {(r["bar"], r["code"], r["workers"]): float(r["ns_min"]) for r in speed}
+    scaling = "; ".join(f"{code} {ns_min[(bar, code, '1')] / ns_min[(bar, code, '2')]:.2f}x on {bar}"
+                        for bar in dict.fromkeys(r["bar"] for r in speed) for code in ("pdmls", "lammps"))
     timing = ctx.table(d / "stretch" / "timing.csv")
     return f"""## pdmls vs LAMMPS peri/pmb (issue 8)
 
@@ -89,8 +92,7 @@ barriers and in MPI as work). Speed-ups are per core, against LAMMPS serial.
                      "CPU-ns/bond", "CPU %", "speed-up/core, best", "speed-up/core, CPU", "load"], rows)}
 
 Serially pdmls is at least {best:.1f}x faster per ordered bond than LAMMPS in the best runs and
-{cpu:.1f}x in CPU time, on both bars; pdmls on 2 threads and LAMMPS on 2 ranks scale alike when both
-cores are free, and both suffer alike when they are not.
+{cpu:.1f}x in CPU time, on both bars. Two workers against one (best runs): {scaling}.
 The kernel evaluates 8 consecutive points of a lattice row at once (their bond t reaches 8 consecutive
 neighbours: contiguous loads, no gathers), each lane summing its own point's bonds in order, so the
 forces are bit for bit the sequential sum for any thread count; |xi| is recomputed from the reference
