@@ -1,7 +1,9 @@
-// Peridynamics (issue 7): the force evaluation in 1D and 2D swept over size, one velocity
-// Verlet step, the paper's whole rod solve, one ADR step.
+// Peridynamics (issues 7, 8): the force evaluation in 1D and 2D swept over size, one velocity
+// Verlet step, the paper's whole rod solve, one ADR step; the 3D kernel on the LAMMPS
+// comparison's bars.
 //
 //   build/bin/pdmls_bench --benchmark_filter='Forces|Verlet|RodSolve|Adr'
+//   build/bin/pdmls_bench --benchmark_filter=Forces3DBar
 //
 // Scenes from lib/scenes: the rod of Sec. 4.1 (dx = 1 m / points, delta = 3.015 dx, three
 // fictitious points) and the plate of Sec. 4.3 (2n x n points, dx = 1 m / 2n, delta = 3.015 dx),
@@ -14,6 +16,9 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <cmath>
+
+#include "pdmls/scenes/bar.hpp"
 #include "pdmls/scenes/plate.hpp"
 #include "pdmls/scenes/rod.hpp"
 #include "pdmls/time/adaptive_dynamic_relaxation.hpp"
@@ -127,5 +132,30 @@ void BM_AdrStep(benchmark::State& state) {
   state.counters["bonds"] = static_cast<double>(body.bond_count());
 }
 BENCHMARK(BM_AdrStep)->ArgNames({"threads"})->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Body<3>::forces on one core on bars of nx x ny x ny simple-cubic points (dx = 1 mm,
+// delta = 3.015 dx: 122 bonds in the bulk, no surface correction), stretched by 1e-3 plus noise,
+// with and without LAMMPS's contact force: the kernel that bench/lammps_speed.py times in the run.
+void BM_Forces3DBar(benchmark::State& state) {
+  omp_set_num_threads(1);
+  BarScene bar;
+  bar.counts = {static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), static_cast<int>(state.range(1))};
+  bar.contact = state.range(2) != 0;
+  const Body<3> body = bar.body();
+  Dofs u = bar.centred_stretch(body.points(), 1e-3), f;
+  for (Eigen::Index k = 0; k < u.size(); ++k) u[k] += 1e-8 * std::sin(static_cast<double>(k));
+  for (auto _ : state) {
+    body.forces(u, f);
+    benchmark::DoNotOptimize(f.data());
+  }
+  state.SetItemsProcessed(state.iterations() * body.bond_count());
+}
+BENCHMARK(BM_Forces3DBar)
+    ->ArgNames({"nx", "ny", "contact"})
+    ->Args({100, 10, 0})
+    ->Args({100, 10, 1})
+    ->Args({200, 20, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "pdmls/scenes/rod.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "pdmls/core/error.hpp"
@@ -53,6 +54,18 @@ Points<1> RodScene::real_points() const {
   return {all.begin() + fictitious, all.end()};
 }
 
+std::vector<int> RodScene::real_points_near(const std::vector<double>& probes, double radius) const {
+  validate();
+  std::vector<int> near;
+  for (double x : probes) require(x >= 0.0 && x <= length(), "--probes: x = {} m lies outside the rod [0, {}] m", x, length());
+  for (int j = 0; j < points; ++j) {
+    const double xj = (j + 0.5) * dx;
+    if (std::any_of(probes.begin(), probes.end(), [&](double x) { return std::abs(xj - x) <= radius; }))
+      near.push_back(j);
+  }
+  return near;
+}
+
 Dofs RodScene::initial_displacement() const {
   validate();
   const Points<1> all = all_points(*this);
@@ -63,6 +76,28 @@ Dofs RodScene::initial_displacement() const {
 
 RodVibration RodScene::analytic() const {
   return {length(), initial_strain, std::sqrt(youngs_modulus / density)};
+}
+
+FemBarSetup RodScene::fem_setup(FemMass mass) const {
+  validate();
+  FemBarSetup s;
+  s.nodes.push_back(0.0);
+  for (const auto& x : real_points()) s.nodes.push_back(x[0]);
+  s.nodes.push_back(length());
+  s.fixed.assign(s.nodes.size(), 0);
+  s.fixed[0] = 1;
+  s.youngs_modulus = youngs_modulus;
+  s.density = density;
+  s.area = area();
+  s.mass = mass;
+  return s;
+}
+
+Dofs RodScene::fem_initial_displacement() const {
+  const FemBarSetup s = fem_setup(FemMass::lumped);
+  Dofs u(static_cast<Eigen::Index>(s.nodes.size()));
+  for (std::size_t i = 0; i < s.nodes.size(); ++i) u[static_cast<Eigen::Index>(i)] = initial_strain * s.nodes[i];
+  return u;
 }
 
 double RodScene::book_time_step() const {
