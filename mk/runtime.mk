@@ -2,8 +2,8 @@
 # Pareto fronts and the fitted convergence orders.
 STUDIES  += runtime
 RT_DATA  := reports/data/runtime
-RT_CSV   := $(addprefix $(RT_DATA)/,rod.csv plate.csv fit.csv orders.csv)
-RT_FIGS  := $(addprefix reports/figures/runtime_,rod.png plate.png fit.png)
+RT_CSV   := $(addprefix $(RT_DATA)/,rod.csv time.csv plate.csv fit.csv orders.csv)
+RT_FIGS  := $(addprefix reports/figures/runtime_,rod.png time.png plate.png fit.png)
 FIGURES  += $(RT_FIGS)
 
 $(RT_CSV) &: $(BIN)/runtime studies/runtime/runtime.toml

@@ -47,6 +47,7 @@ def _plate_rows(ctx, plate):
 def section(ctx):
     d = ctx.data / "runtime"
     rod, plate, fit = ctx.table(d / "rod.csv"), ctx.table(d / "plate.csv"), ctx.table(d / "fit.csv")
+    time = ctx.table(d / "time.csv")
     orders = ctx.table(d / "orders.csv")
 
     verlet = [r for r in rod if r["sweep"] == "points" and r["integrator"] == "velocity-verlet"]
@@ -56,6 +57,20 @@ def section(ctx):
     dt_errs = [_f(r, "rms_err_m") for r in dt_runs]
     dt_spread = max(dt_errs) / min(dt_errs) - 1.0
     paper = next(r for r in verlet if r["points"] == "1000")
+
+    tv = [r for r in time if r["integrator"] == "velocity-verlet"]
+    cv = [r for r in time if r["integrator"] == "cvode-adams"]
+    tv_order = float(_order(orders, "time", "velocity-verlet", "dt_s")["order"])
+    # the cheapest CVODE run that beats Verlet's most accurate one, and its cost ratio
+    best_verlet = min(tv, key=lambda r: _f(r, "rms_time_err_m"))
+    beating = [r for r in cv if _f(r, "rms_time_err_m") < _f(best_verlet, "rms_time_err_m")]
+    cv_first = min(beating, key=lambda r: _f(r, "cpu_s")) if beating else None
+    cv_line = (f"CVODE Adams first beats Verlet's most accurate run ({ctx.num(best_verlet['rms_time_err_m'])} m at "
+               f"{best_verlet['dt_over_dt_crit'][:4]} dt_crit, {ctx.num(best_verlet['cpu_s'])} s) at rtol = "
+               f"{cv_first['rtol']}: {ctx.num(cv_first['rms_time_err_m'])} m in {ctx.num(cv_first['cpu_s'])} s "
+               f"({cv_first['steps']} steps)" if cv_first else "CVODE Adams never beats Verlet's most accurate run")
+    cv_loose = max(cv, key=lambda r: float(r["rtol"]))
+    cv_tight = min(cv, key=lambda r: float(r["rtol"]))
 
     adr50 = [r for r in plate if r["solver"] == "adr" and r["points_y"] == "50"]
     settled = next(r for r in adr50 if abs(_f(r, "rms_err_m") / _f(adr50[-1], "rms_err_m") - 1.0) < 0.01)
@@ -122,6 +137,30 @@ Pareto-optimal rod runs:
 {ctx.markdown_table(["sweep", "integrator", "points", "dt / dt_crit", "run time [s]", "wall [s]", "RMS err [m]"],
                     _front(ctx, rod, ["sweep", "integrator", "points", "dt_over_dt_crit", "cpu_s", "wall_s", "rms_err_m"]))}
 
+### Rod, the time integration alone: Verlet and Euler over dt, CVODE over rtol
+
+The same 1000-point rod and output times as the dt sweep; error: RMS of u - the modal solution of the
+same PD body (`time/modal.hpp`: exact in time), so the PD model's error drops out and what remains is
+the integrator's. The last column of `time.csv` keeps the error against Eq. 30 for comparison.
+
+{ctx.figure("runtime_time.png", "Rod, time integration alone: error against run time (make runtime-figures)")}
+
+- Velocity Verlet's time error falls like dt^{tv_order:.2f} over dt = 0.95..0.05 dt_crit, not like dt^2:
+  the released strain has a kink, so the highest modes, whose phase errors Verlet gets worst, carry a
+  share of the solution that does not shrink with dt (the error budget's step-halving orders show the same
+  reduced order at coarse dt). Its error stays 10 to 150 times below the PD model's
+  ({ctx.num(tv[0]['rms_err_m'])} m against Eq. 30).
+- CVODE Adams is stability-bound by the same highest modes: even at rtol = {cv_loose['rtol']} it takes
+  {cv_loose['steps']} steps ({ctx.num(cv_loose['cpu_s'])} s, error {ctx.num(cv_loose['rms_time_err_m'])} m),
+  more than Verlet at 0.95 dt_crit. {cv_line}; at rtol = {cv_tight['rtol']} it reaches
+  {ctx.num(cv_tight['rms_time_err_m'])} m in {ctx.num(cv_tight['cpu_s'])} s. Verlet is the cheaper choice
+  for any accuracy a PD model of this resolution can use; CVODE is the reference, not the workhorse.
+
+Pareto-optimal runs of the time integration:
+
+{ctx.markdown_table(["integrator", "dt / dt_crit", "rtol", "steps", "run time [s]", "RMS time err [m]"],
+                    _front(ctx, time, ["integrator", "dt_over_dt_crit", "rtol", "steps", "cpu_s", "rms_time_err_m"]))}
+
 ### Plate (Sec. 4.3): lattice size, ADR tolerance, direct solve
 
 Error: RMS over the nodes of |u - Eq. 31| (left) and of |u - direct solution of the same lattice| (right:
@@ -169,6 +208,7 @@ value:error pairs they come from (`reports/data/runtime/orders.csv`).
 
 {ctx.markdown_table(["part", "series", "against", "runs", "order", "numbers (value:error)"],
                     [("rod",) + r for r in _order_rows(ctx, orders, "rod")] +
+                    [("time",) + r for r in _order_rows(ctx, orders, "time")] +
                     [("plate",) + r for r in _order_rows(ctx, orders, "plate")
                      if r[0] in ("adr/tol=1e-04", "adr/tol=1e-08", "direct")] +
                     [("fit",) + r for r in _order_rows(ctx, orders, "fit")])}

@@ -1,2 +1,2 @@
 add_executable(runtime main.cpp runs.cpp)
-target_link_libraries(runtime PRIVATE pdmls)
+target_link_libraries(runtime PRIVATE pdmls_cvode)

@@ -8,6 +8,11 @@
 //          time 25000 x 1.95e-7 s, over the number of points and dt / dt_crit, by velocity Verlet
 //          and semi-implicit Euler; error: RMS over the real nodes and 101 output times of
 //          u - Eq. 30 (closed form). Cost: the integration alone.
+//   time   the time integration alone, on the rod of the dt sweep: velocity Verlet and
+//          semi-implicit Euler over dt / dt_crit, and SUNDIALS CVODE (Adams) over its relative
+//          tolerance; error: RMS over the real nodes and the 101 output times of u - the modal
+//          solution of the same PD body (exact in time, time/modal.hpp), so the PD model's error,
+//          which the rod part's errors are made of, drops out. Cost: the integration alone.
 //   plate  the Sec. 4.3 plate (2n x n points, dx = 0.5 m / n) relaxed by ADR: the ADR path does
 //          not depend on --tol (it only stops it), so one run per lattice records u and the elapsed
 //          time when the residual ||F + b|| / ||b|| first falls below each tolerance, i.e. what a
@@ -27,6 +32,9 @@
 //
 // Outputs (folder --out, default reports/data/runtime):
 //   rod.csv     sweep,integrator,points,dx_m,dt_s,dt_over_dt_crit,steps,wall_s,cpu_s,rms_err_m,max_err_m,pareto
+//   time.csv    integrator,points,dt_s,dt_over_dt_crit,rtol,steps,force_evals,wall_s,cpu_s,rms_time_err_m,
+//               max_time_err_m,rms_err_m (against Eq. 30, as in rod.csv),pareto (dt_s, dt_over_dt_crit
+//               empty for CVODE, which picks its own steps; rtol empty for the explicit schemes)
 //   plate.csv   series,solver,points_x,points_y,dx_m,tol,steps,residual,wall_s,cpu_s,rms_err_m,max_err_m,
 //               rms_err_to_direct_m (empty without a direct solve),pareto
 //   fit.csv     degree,radius_factor,points_x,points_y,h_m,queries,failed,wall_s,cpu_s,rms_err,max_err,pareto
@@ -48,8 +56,11 @@
 #include "pdmls/pd/static_solution.hpp"
 #include "pdmls/scenes/plate.hpp"
 #include "pdmls/scenes/rod.hpp"
+#include "pdmls/pd/stiffness.hpp"
 #include "pdmls/time/adaptive_dynamic_relaxation.hpp"
+#include "pdmls/time/cvode.hpp"
 #include "pdmls/time/explicit_dynamics.hpp"
+#include "pdmls/time/modal.hpp"
 #include "runs.hpp"
 
 using namespace pdmls;
@@ -57,13 +68,14 @@ using namespace pdmls;
 namespace {
 
 struct Params {
-  std::vector<std::string> parts{"rod", "plate", "fit"};
+  std::vector<std::string> parts{"rod", "time", "plate", "fit"};
   double end_time = 25000 * 1.95e-7;  // [s] the paper's 25000 steps of 1.95e-7 s
   std::vector<int> rod_points{125, 250, 500, 1000, 2000, 4000, 8000};
   double rod_fraction = 0.66;         // dt / dt_crit of the size sweep (the paper's 1.95e-7 s is 0.663)
   int rod_sweep_points = 1000;        // points of the dt sweep
   std::vector<double> rod_fractions{0.95, 0.8, 0.4, 0.2, 0.1, 0.05};
   std::vector<std::string> integrators{"velocity-verlet", "semi-implicit-euler"};
+  std::vector<double> cvode_rtols{1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10};  // CVODE Adams (time part)
   std::vector<int> plate_sizes{12, 25, 50, 100};  // points along y (2n along x)
   std::vector<double> plate_tols{1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10};
   int direct_max = 50;                // direct solves up to this many points along y
@@ -93,21 +105,23 @@ class RuntimeStudy {
     return std::find(p_.parts.begin(), p_.parts.end(), part) != p_.parts.end();
   }
   void rod_run(const std::string& sweep, const std::string& integrator, int points, double fraction);
+  void time_runs();
   void plate_runs(int n);
   void fit_run(int n, int degree, double radius_factor);
 
   Params p_;
-  std::vector<Run> rod_, plate_, fit_;
+  std::vector<Run> rod_, time_, plate_, fit_;
 };
 
 // 1. Validate the options (the scenes validate their own sizes when built); one thread throughout.
 void RuntimeStudy::setup() {
   for (const auto& part : p_.parts)
-    require(part == "rod" || part == "plate" || part == "fit", "--parts: unknown part '{}': valid are rod, plate, fit",
-            part);
+    require(part == "rod" || part == "time" || part == "plate" || part == "fit",
+            "--parts: unknown part '{}': valid are rod, time, plate, fit", part);
   for (const double f : p_.rod_fractions) require(f > 0.0 && f <= 1.0, "--rod-dt-fractions: {} is outside (0, 1]", f);
   require(p_.rod_fraction > 0.0 && p_.rod_fraction <= 1.0, "--rod-fraction {} is outside (0, 1]", p_.rod_fraction);
   for (const auto& name : p_.integrators) (void)parse_scheme(name);
+  for (const double t : p_.cvode_rtols) require(t > 0.0 && t < 1.0, "--cvode-rtols: {} is outside (0, 1)", t);
   for (const double t : p_.plate_tols) require(t > 0.0 && t < 1.0, "--plate-tols: {} is outside (0, 1)", t);
   omp_set_num_threads(1);
 }
@@ -119,6 +133,7 @@ void RuntimeStudy::run() {
       for (const int n : p_.rod_points) rod_run("points", integrator, n, p_.rod_fraction);
       for (const double f : p_.rod_fractions) rod_run("dt", integrator, p_.rod_sweep_points, f);
     }
+  if (wants("time")) time_runs();
   if (wants("plate"))
     for (const int n : p_.plate_sizes) plate_runs(n);
   if (wants("fit"))
@@ -159,6 +174,63 @@ void RuntimeStudy::rod_run(const std::string& sweep, const std::string& integrat
                   integrator + "/" + sweep, size_sweep ? "dx_m" : "dt_s", size_sweep ? rod.dx : opt.dt, cpu_s, rms});
   fmt::print("rod {:>19} {:>5} points, dt = {:.3f} dt_crit, {:>7} steps: {:7.3f} s, RMS error {:.3e} m\n", integrator,
              points, opt.dt / dt_crit, opt.steps, wall_s, rms);
+}
+
+// The rod of the dt sweep integrated over the same 101 output times by each explicit scheme at each
+// dt and by CVODE Adams at each rtol; errors against its modal solution (exact in time) and Eq. 30.
+void RuntimeStudy::time_runs() {
+  RodScene rod;
+  rod.points = p_.rod_sweep_points;
+  rod.dx = 1.0 / rod.points;
+  const Body<1> body = rod.body();
+  constexpr long kOutputs = 100;
+  const double out_dt = p_.end_time / kOutputs;
+  std::vector<Eigen::Index> dofs;
+  for (int i = 0; i < rod.points; ++i) dofs.push_back(rod.first_real() + i);
+  const Dofs u0 = rod.initial_displacement(), v0 = Dofs::Zero(body.dofs());
+  const Eigen::MatrixXd exact = ModalDynamics(linear_system(body)).solution(u0, v0, dofs).history(out_dt, kOutputs);
+  const RodVibration analytic = rod.analytic();
+  const Points<1> x = rod.real_points();
+  Eigen::MatrixXd eq30(kOutputs + 1, rod.points);
+  for (long k = 0; k <= kOutputs; ++k)
+    for (int i = 0; i < rod.points; ++i) eq30(k, i) = analytic.displacement(x[i][0], out_dt * static_cast<double>(k));
+  const double dt_crit = body.stable_time_step();
+  auto add = [&](const std::string& integrator, std::optional<double> dt, std::optional<double> rtol, long steps,
+                 long evals, double wall_s, double cpu_s, const Eigen::MatrixXd& u) {
+    const double n = static_cast<double>(u.size());
+    const double rms = std::sqrt((u - exact).squaredNorm() / n), worst = (u - exact).cwiseAbs().maxCoeff();
+    const double rms30 = std::sqrt((u - eq30).squaredNorm() / n);
+    time_.push_back({{integrator, static_cast<long>(rod.points), dt, dt ? std::optional(*dt / dt_crit) : std::nullopt,
+                      rtol, steps, evals, wall_s, cpu_s, rms, worst, rms30},
+                     integrator, dt ? "dt_s" : "rtol", dt ? *dt : *rtol, cpu_s, rms});
+    fmt::print("time {:>19} {}: {:>8} steps, {:7.3f} s, RMS time error {:.3e} m (against Eq. 30 {:.3e} m)\n",
+               integrator, dt ? fmt::format("dt = {:.3f} dt_crit", *dt / dt_crit) : fmt::format("rtol = {:.0e}", *rtol),
+               steps, wall_s, rms, rms30);
+  };
+  for (const auto& integrator : p_.integrators)
+    for (const double fraction : p_.rod_fractions) {
+      const long every = static_cast<long>(std::ceil(out_dt / (fraction * dt_crit)));
+      const DynamicsOptions opt{.scheme = parse_scheme(integrator), .dt = out_dt / every, .steps = kOutputs * every};
+      Dofs u = u0, v = v0;
+      Eigen::MatrixXd snapshots(kOutputs + 1, rod.points);
+      const double wall = wall_seconds(), cpu = thread_cpu_seconds();
+      integrate(body, u, v, opt, [&](long step, double, const Dofs& uu, const Dofs&) {
+        if (step % every == 0) snapshots.row(step / every) = uu.segment(rod.first_real(), rod.points).transpose();
+      });
+      add(integrator, opt.dt, std::nullopt, opt.steps, opt.steps + 1, wall_seconds() - wall,
+          thread_cpu_seconds() - cpu, snapshots);
+    }
+  for (const double rtol : p_.cvode_rtols) {
+    // Absolute tolerances scaled with rtol from the amplitudes (u ~ 1e-3 m, v ~ 4 m/s).
+    const CvodeOptions opt{.method = CvodeMethod::adams, .rtol = rtol, .atol_displacement = 1e-3 * rtol,
+                           .atol_velocity = 4.0 * rtol};
+    const double wall = wall_seconds(), cpu = thread_cpu_seconds();
+    CvodeDynamics cv(body, opt);
+    const Eigen::MatrixXd u = cv.history(u0, v0, out_dt, kOutputs, dofs);
+    const double wall_s = wall_seconds() - wall, cpu_s = thread_cpu_seconds() - cpu;
+    const CvodeStats st = cv.stats();
+    add("cvode-adams", std::nullopt, rtol, st.steps, st.rhs_evals, wall_s, cpu_s, u);
+  }
 }
 
 // RMS and max over the nodes of |u_i - w_i| (DOF layout).
@@ -256,6 +328,12 @@ void RuntimeStudy::output_results(const Provenance& provenance) const {
                               "cpu_s", "rms_err_m", "max_err_m"}, rod_, prov));
     add_orders(orders, "rod", rod_, true);
   }
+  if (wants("time")) {
+    out.add("time.csv", pareto_table({"integrator", "points", "dt_s", "dt_over_dt_crit", "rtol", "steps", "force_evals",
+                                      "wall_s", "cpu_s", "rms_time_err_m", "max_time_err_m", "rms_err_m"},
+                                     time_, prov));
+    add_orders(orders, "time", time_, false);  // CVODE's cost barely moves with rtol: no order in time
+  }
   if (wants("plate")) {
     out.add("plate.csv", pareto_table({"series", "solver", "points_x", "points_y", "dx_m", "tol", "steps", "residual",
                                 "wall_s", "cpu_s", "rms_err_m", "max_err_m", "rms_err_to_direct_m"}, plate_, prov));
@@ -284,14 +362,16 @@ void RuntimeStudy::output_results(const Provenance& provenance) const {
 int main(int argc, char** argv) {
   Params p;
   auto app = make_app("Runtime (issue 7): error against run time for the rod, the plate and MLS fitting", "runtime");
-  app->add_option("--parts", p.parts, "Parts to run: rod, plate, fit")->delimiter(',');
+  app->add_option("--parts", p.parts, "Parts to run: rod, time, plate, fit")->delimiter(',');
   app->add_option("--end-time", p.end_time, "Rod: simulated time [s] (25000 x 1.95e-7 s)")->check(CLI::PositiveNumber);
   app->add_option("--rod-points", p.rod_points, "Rod: real points of the size sweep (dx = 1 m / points)")
       ->delimiter(',')->check(CLI::Range(8, 1000000));
   app->add_option("--rod-fraction", p.rod_fraction, "Rod: dt / dt_crit of the size sweep");
-  app->add_option("--rod-sweep-points", p.rod_sweep_points, "Rod: points of the dt sweep")->check(CLI::Range(8, 1000000));
+  app->add_option("--rod-sweep-points", p.rod_sweep_points, "Rod, time: points of the dt sweep")->check(CLI::Range(8, 1000000));
   app->add_option("--rod-dt-fractions", p.rod_fractions, "Rod: dt / dt_crit of the dt sweep")->delimiter(',');
-  app->add_option("--integrators", p.integrators, "Rod: velocity-verlet, semi-implicit-euler")->delimiter(',');
+  app->add_option("--integrators", p.integrators, "Rod, time: velocity-verlet, semi-implicit-euler")->delimiter(',');
+  app->add_option("--cvode-rtols", p.cvode_rtols, "Time: CVODE Adams relative tolerances (on the dt sweep's rod)")
+      ->delimiter(',');
   app->add_option("--plate-sizes", p.plate_sizes, "Plate: points along y (2n x n points, dx = 0.5 m / n)")
       ->delimiter(',')->check(CLI::Range(4, 10000));
   app->add_option("--plate-tols", p.plate_tols, "Plate: ADR tolerances on ||F + b|| / ||b||")->delimiter(',');

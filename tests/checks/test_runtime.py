@@ -13,7 +13,8 @@ from conftest import Table, assert_close, assert_provenance, run
 
 SMALL = ["--rod-points", "125,250,500", "--rod-sweep-points", "250", "--rod-dt-fractions", "0.9,0.3",
          "--plate-sizes", "12,25", "--direct-max", "25", "--plate-tols", "1e-3,1e-6,1e-9",
-         "--fit-sizes", "12,25,50", "--fit-degrees", "1,2", "--fit-radius-factors", "1,1.5"]
+         "--fit-sizes", "12,25,50", "--fit-degrees", "1,2", "--fit-radius-factors", "1,1.5",
+         "--cvode-rtols", "1e-5,1e-9"]
 
 
 @pytest.fixture(scope="module")
@@ -27,12 +28,13 @@ def numbers(table, name):
     return np.array([float(v) if v else np.nan for v in table.column(name)])
 
 
-@pytest.mark.parametrize("name", ["rod.csv", "plate.csv", "fit.csv", "orders.csv"])
+@pytest.mark.parametrize("name", ["rod.csv", "time.csv", "plate.csv", "fit.csv", "orders.csv"])
 def test_outputs_have_provenance(small, name):
     assert_provenance(Table(small[0] / name), "runtime")
 
 
-@pytest.mark.parametrize("name,error", [("rod.csv", "rms_err_m"), ("plate.csv", "rms_err_m"), ("fit.csv", "rms_err")])
+@pytest.mark.parametrize("name,error", [("rod.csv", "rms_err_m"), ("time.csv", "rms_time_err_m"),
+                                        ("plate.csv", "rms_err_m"), ("fit.csv", "rms_err")])
 def test_pareto_flags_match_a_recomputation(small, name, error):
     t = Table(small[0] / name)
     cost, err, flag = numbers(t, "cpu_s"), numbers(t, error), numbers(t, "pareto")
@@ -63,6 +65,23 @@ def test_rod_converges_at_first_order_in_dx_and_dt_buys_nothing(small):
     assert max(dt) / min(dt) - 1.0 < 0.02, dt  # dt = 0.9 and 0.3 dt_crit: the spatial error dominates
 
 
+def test_time_errors_against_the_modal_solution(small):
+    """The time part's reference is the modal solution (exact in time, no CVODE): the time error
+    shrinks with dt and with rtol, CVODE at rtol 1e-9 is far inside Verlet's, and every time error
+    is well below the total error against Eq. 30 (the PD model's error dominates)."""
+    t = Table(small[0] / "time.csv")
+    for integrator in ("velocity-verlet", "semi-implicit-euler"):
+        rows = t.where(integrator=integrator)
+        assert [float(r["dt_over_dt_crit"]) for r in rows] == pytest.approx([0.9, 0.3], abs=0.03)  # whole steps per output
+        coarse, fine = (float(r["rms_time_err_m"]) for r in rows)
+        assert 1.5 < coarse / fine < 9.0, (integrator, coarse, fine)  # between order 0.4 and 2 over dt / 3
+    cv = {float(r["rtol"]): float(r["rms_time_err_m"]) for r in t.where(integrator="cvode-adams")}
+    verlet_fine = float(t.where(integrator="velocity-verlet")[-1]["rms_time_err_m"])
+    assert cv[1e-9] < 1e-3 * verlet_fine and cv[1e-9] < cv[1e-5], cv
+    for r in t.where():
+        assert float(r["rms_time_err_m"]) < 0.5 * float(r["rms_err_m"]), r
+
+
 def test_adr_reaches_the_direct_solution(small):
     plate = Table(small[0] / "plate.csv")
     for n in ("12", "25"):
@@ -81,6 +100,7 @@ def test_mls_orders_self_check_passes(small):
 @pytest.mark.parametrize("args,message", [
     (["--parts", "rod,foo"], "--parts: unknown part 'foo'"),
     (["--rod-dt-fractions", "1.5"], "--rod-dt-fractions: 1.5 is outside (0, 1]"),
+    (["--cvode-rtols", "1e-6,2"], "--cvode-rtols: 2 is outside (0, 1)"),
     (["--integrators", "leapfrog"], "unknown integrator 'leapfrog'"),
 ])
 def test_bad_input_exits_2_without_output(tmp_path, args, message):
