@@ -25,6 +25,7 @@ DEB_PACKAGES := cmake make g++ git pkg-config libeigen3-dev libsundials-dev libc
 FIGURES :=
 STUDIES :=
 REPORT_DATA :=  # data the report reads that no figure depends on (benchmark JSON, peer comparisons)
+TIMED_FIGURES :=  # figures of timing data: made in all-figures' serial pass, alone on the machine
 include $(sort $(wildcard mk/*.mk))
 
 .PHONY: deps build test all-figures figures clean $(STUDIES) $(addsuffix -figures,$(STUDIES))
@@ -47,14 +48,18 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 	$(PY) -m pytest -q tests/checks
 
-# Build first, then a second make pass in which the binaries are plain files: a CSV is
-# rebuilt only when its binary (or scene file) is newer, a figure only when its script or CSVs are.
+# Build first, then make passes in which the binaries are plain files: a CSV is rebuilt only when
+# its binary (or scene file) is newer, a figure only when its script or CSVs are. The first pass runs
+# the studies whose results are not timings $(JOBS) at a time; the second, serial, pass runs the
+# timings (benchmarks, runtime, the LAMMPS speed table, the scipy comparison) with the machine to
+# themselves, then writes the report.
 # Its wall time (after the build) goes to reports/data/all_figures_seconds.txt with how many of the
 # data files it remade, and, for a run that remade all of them, to all_figures_full_seconds.txt;
 # the report is then written once more so that it shows this run's time.
 TIMING := reports/data/all_figures_seconds.txt
 all-figures: build
 	@mkdir -p reports/data && touch $(BUILD)/all_figures.start && start=$$(date +%s%N) && \
+	$(MAKE) --no-print-directory -j $(JOBS) $(filter-out $(TIMED_FIGURES),$(FIGURES)) && \
 	$(MAKE) --no-print-directory figures && \
 	ms=$$(( ($$(date +%s%N) - start) / 1000000 )) && \
 	total=$$(find reports/data -name '*.csv' -o -name '*.json' | wc -l) && \

@@ -4,7 +4,7 @@
     /usr/bin/python3 bench/lammps_speed.py [--repeat 3] [--out reports/data/lammps_compare/speed.csv]
 
 Runs build/bin/lammps_compare (which runs LAMMPS, then pdmls, and checks that they agree) on the
-default 100 x 10 x 10 bar (200 steps) and on a 200 x 20 x 20 bar (30 steps), each twice per
+default 100 x 10 x 10 bar (100 steps) and on a 200 x 20 x 20 bar (15 steps), each twice per
 repeat: pdmls on 1 OpenMP thread with LAMMPS serial, and pdmls on 2 threads (OMP_NUM_THREADS=2)
 with LAMMPS under `mpirun -np 2`. Times: pdmls's force evaluations (wall clock, inside the run),
 LAMMPS's `Pair` line (wall clock, its log); each per ordered bond and evaluation. Repeats are
@@ -29,8 +29,8 @@ import sys
 import tempfile
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-# Steps per run: enough force evaluations (~2e8 ordered bonds) for a stable per-bond time.
-BARS = [("100,10,10", 200), ("200,20,20", 30)]
+# Steps per run: enough force evaluations (~1e8 ordered bonds) for a stable per-bond time.
+BARS = [("100,10,10", 100), ("200,20,20", 15)]
 CONFIGS = [(1, 1), (2, 2)]  # (pdmls threads, LAMMPS ranks)
 
 

@@ -13,7 +13,6 @@ LC_ARGS_lammps_arithmetic := --arithmetic lammps
 LC_ARGS_origin_1m := --origin 1,0,0 --tolerance 1e-12
 LC_ARGS_origin_1m_lammps_arithmetic := --origin 1,0,0 --arithmetic lammps --tolerance 1e-12
 LC_RUN_CSV := $(foreach r,$(LC_RUNS),$(LC_DATA)/$(r)/summary.csv)
-LC_CSV   := $(LC_RUN_CSV) $(LC_DATA)/speed.csv
 LC_FIGS  := $(addprefix reports/figures/lammps_compare_,probes.png rounding.png speed.png)
 FIGURES  += $(LC_FIGS)
 
@@ -26,8 +25,10 @@ $(LC_RUN_CSV): $(LC_DATA)/%/summary.csv: $(BIN)/lammps_compare $(LC_SCENE)
 $(LC_DATA)/speed.csv: $(BIN)/lammps_compare bench/lammps_speed.py
 	$(PY) bench/lammps_speed.py --out $@
 
-reports/figures/lammps_compare_%.png: reports/lammps_compare/%.gp reports/common.gp $(LC_CSV)
+reports/figures/lammps_compare_%.png: reports/lammps_compare/%.gp reports/common.gp $(LC_RUN_CSV)
 	@mkdir -p reports/figures
 	gnuplot -e "data='$(LC_DATA)'; out='$@'" $<
+reports/figures/lammps_compare_speed.png: $(LC_DATA)/speed.csv
+TIMED_FIGURES += reports/figures/lammps_compare_speed.png
 
 lammps_compare-figures: $(LC_FIGS)

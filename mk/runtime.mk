@@ -5,6 +5,7 @@ RT_DATA  := reports/data/runtime
 RT_CSV   := $(addprefix $(RT_DATA)/,rod.csv time.csv plate.csv fit.csv orders.csv)
 RT_FIGS  := $(addprefix reports/figures/runtime_,rod.png time.png plate.png fit.png)
 FIGURES  += $(RT_FIGS)
+TIMED_FIGURES += $(RT_FIGS)
 
 $(RT_CSV) &: $(BIN)/runtime studies/runtime/runtime.toml
 	$(BIN)/runtime --config studies/runtime/runtime.toml --out $(RT_DATA)

@@ -11,12 +11,13 @@ def _seconds(b, key="real_time"):
 
 
 def _lammps_ns_per_bond(ctx):
-    """LAMMPS peri/pmb's cost per ordered bond measured by lammps_compare, if it ran."""
-    path = ctx.data / "lammps_compare" / "timing.csv"
+    """LAMMPS peri/pmb's serial cost per ordered bond on the default 3D bar (best of the runs of
+    bench/lammps_speed.py), if it ran."""
+    path = ctx.data / "lammps_compare" / "speed.csv"
     if not path.exists():
         return None
-    rows = [r for r in ctx.table(path) if r.get("code", "").lower().startswith("lammps")]
-    return (float(rows[0]["ns_per_bond"]), rows[0]) if rows else None
+    rows = [r for r in ctx.table(path) if r["code"] == "lammps" and r["workers"] == "1" and r["bar"] == "100x10x10"]
+    return float(rows[0]["ns_min"]) if rows else None
 
 
 def section(ctx):
@@ -57,11 +58,13 @@ def section(ctx):
     rows = [(t, goal, measured, f"{ratio:.3g}", verdict(ratio), f"`{name}`") for t, goal, measured, ratio, name in targets]
     rows.append(("the paper's LS for one point (25001 steps) vs its 1.109 s", "(no target)",
                  f"{1e6 * _seconds(ls):.1f} us: {PAPER_LS_S / _seconds(ls):.3g}x faster", "", "", "`BM_LsProbeHistory`"))
-    if lammps:
-        ns, row = lammps
-        rows.append(("LAMMPS peri/pmb per ordered bond (lammps_compare, 3D bar, its own run)", "for scale",
-                     f"{ns:.2f} ns (pdmls 2D above: {ns_2d:.2f} ns; ratio {ns / ns_2d:.3g})", "", "",
-                     "`reports/data/lammps_compare/timing.csv`"))
+    bar3d = runs.get("BM_Forces3DBar/nx:100/ny:10/contact:0/real_time")
+    if lammps and bar3d:
+        ns3 = 1e9 / bar3d["items_per_second"]
+        rows.append(("3D forces on LAMMPS's bar (100 x 10 x 10, one thread) vs LAMMPS peri/pmb serial", "for scale",
+                     f"pdmls {ns3:.2f} ns per ordered bond here, LAMMPS {lammps:.2f} ns (best run of "
+                     f"bench/lammps_speed.py, another process at another moment): {lammps / ns3:.3g}x", "", "",
+                     "`BM_Forces3DBar`, `reports/data/lammps_compare/speed.csv`"))
     else:
         rows.append(("LAMMPS peri/pmb per ordered bond", "for scale",
                      f"13-15 ns quoted by issue 7 (not measured in this run): {13 / ns_2d:.3g}-{15 / ns_2d:.3g}x "
@@ -111,9 +114,6 @@ this one run; a target's "single core" is one OpenMP thread.
 ### Targets
 
 {ctx.markdown_table(["target", "goal", "measured", "ratio", "verdict", "benchmark"], rows)}
-
-The force loop (`lib/src/pd/body.cpp`) is being rewritten as a SIMD point-block kernel on the `lammps`
-branch; these numbers are main's current kernel and are re-measured when that lands.
 
 ### Two OpenMP threads
 

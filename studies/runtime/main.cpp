@@ -75,7 +75,7 @@ struct Params {
   int rod_sweep_points = 1000;        // points of the dt sweep
   std::vector<double> rod_fractions{0.95, 0.8, 0.4, 0.2, 0.1, 0.05};
   std::vector<std::string> integrators{"velocity-verlet", "semi-implicit-euler"};
-  std::vector<double> cvode_rtols{1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10};  // CVODE Adams (time part)
+  std::vector<double> cvode_rtols{1e-4, 1e-6, 1e-8, 1e-10};  // CVODE Adams (time part)
   std::vector<int> plate_sizes{12, 25, 50, 100};  // points along y (2n along x)
   std::vector<double> plate_tols{1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10};
   int direct_max = 50;                // direct solves up to this many points along y
