@@ -66,9 +66,10 @@ def section(ctx):
     beating = [r for r in cv if _f(r, "rms_time_err_m") < _f(best_verlet, "rms_time_err_m")]
     cv_first = min(beating, key=lambda r: _f(r, "cpu_s")) if beating else None
     cv_line = (f"CVODE Adams first beats Verlet's most accurate run ({ctx.num(best_verlet['rms_time_err_m'])} m at "
-               f"{best_verlet['dt_over_dt_crit'][:4]} dt_crit, {ctx.num(best_verlet['cpu_s'])} s) at rtol = "
+               f"{float(best_verlet['dt_over_dt_crit']):.3g} dt_crit, {ctx.num(best_verlet['cpu_s'])} s) at rtol = "
                f"{cv_first['rtol']}: {ctx.num(cv_first['rms_time_err_m'])} m in {ctx.num(cv_first['cpu_s'])} s "
                f"({cv_first['steps']} steps)" if cv_first else "CVODE Adams never beats Verlet's most accurate run")
+    ratios_pd = [_f(r, "rms_err_m") / _f(r, "rms_time_err_m") for r in tv]
     cv_loose = max(cv, key=lambda r: float(r["rtol"]))
     cv_tight = min(cv, key=lambda r: float(r["rtol"]))
 
@@ -145,10 +146,10 @@ the integrator's. The last column of `time.csv` keeps the error against Eq. 30 f
 
 {ctx.figure("runtime_time.png", "Rod, time integration alone: error against run time (make runtime-figures)")}
 
-- Velocity Verlet's time error falls like dt^{tv_order:.2f} over dt = 0.95..0.05 dt_crit, not like dt^2:
-  the released strain has a kink, so the highest modes, whose phase errors Verlet gets worst, carry a
-  share of the solution that does not shrink with dt (the error budget's step-halving orders show the same
-  reduced order at coarse dt). Its error stays 10 to 150 times below the PD model's
+- Velocity Verlet's time error falls like dt^{tv_order:.2f} over dt = {float(tv[0]['dt_over_dt_crit']):.2f}..{float(tv[-1]['dt_over_dt_crit']):.2f} dt_crit, not like dt^2
+  (the error budget's step-halving orders reach 2 only at small dt). A likely cause, not isolated here: the
+  released strain has a kink, which puts weight on the highest modes, whose phase Verlet gets worst.
+  Its error stays {min(ratios_pd):.0f} to {max(ratios_pd):.0f} times below the PD model's
   ({ctx.num(tv[0]['rms_err_m'])} m against Eq. 30).
 - CVODE Adams is stability-bound by the same highest modes: even at rtol = {cv_loose['rtol']} it takes
   {cv_loose['steps']} steps ({ctx.num(cv_loose['cpu_s'])} s, error {ctx.num(cv_loose['rms_time_err_m'])} m),
