@@ -320,7 +320,7 @@ void RuntimeStudy::fit_run(int n, int degree, double radius_factor) {
 void RuntimeStudy::output_results(const Provenance& provenance) const {
   Provenance prov = provenance;
   prov.notes.push_back(fmt::format("one OpenMP thread; wall_s and cpu_s (thread CPU) of each run alone; load average "
-                                   "at the end: {}", load_average()));
+                                   "at the end: {}", load_average(3)));
   OutputFiles out(p_.out);
   CsvTable orders({"part", "series", "against", "runs", "order", "numbers"});
   if (wants("rod")) {

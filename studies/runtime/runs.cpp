@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 
 #include <fmt/format.h>
 
@@ -48,13 +47,6 @@ void add_orders(CsvTable& orders, const std::string& part, const std::vector<Run
       const Order o = fitted_order(runs, name, time);
       if (o.order) orders.row() << part << name << o.against << o.runs << *o.order << o.numbers;
     }
-}
-
-std::string load_average() {
-  std::ifstream in("/proc/loadavg");
-  std::string one, five, fifteen;
-  in >> one >> five >> fifteen;
-  return in ? fmt::format("{} {} {}", one, five, fifteen) : "unknown";
 }
 
 }  // namespace pdmls

@@ -46,7 +46,4 @@ struct Order {
 /// log(run time), `against` = cpu_s), with the value:error pairs it was fitted to.
 void add_orders(CsvTable& orders, const std::string& part, const std::vector<Run>& runs, bool also_time);
 
-/// "1 5 15" minute load averages from /proc/loadavg ("unknown" if unreadable).
-[[nodiscard]] std::string load_average();
-
 }  // namespace pdmls

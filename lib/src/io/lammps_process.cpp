@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <cstdlib>
-#include <fstream>
 
 #include <fmt/format.h>
 
@@ -60,13 +59,6 @@ std::string run_lammps(const std::filesystem::path& folder, const std::vector<st
                out.empty() ? "(no output; is LAMMPS installed? make deps)" : out);
   }
   return cmd;
-}
-
-std::string load_average() {
-  std::ifstream in("/proc/loadavg");
-  std::string one;
-  in >> one;
-  return one.empty() ? "unknown" : one;
 }
 
 }  // namespace pdmls

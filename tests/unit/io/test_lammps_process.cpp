@@ -38,7 +38,6 @@ TEST(LammpsProcess, RunsACommandInTheFolder) {
   // `true` accepts LAMMPS's arguments and succeeds; the files are there for it.
   const std::string cmd = run_lammps(scratch.path(), {{"a.in", "x\n"}}, "a.in", {"true", 1});
   EXPECT_NE(cmd.find("OMP_NUM_THREADS=1 'true' -in 'a.in' -log log.lammps -screen none"), std::string::npos) << cmd;
-  EXPECT_NE(load_average(), "");
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <chrono>
 #include <ctime>
+#include <fstream>
+#include <string>
 
 namespace pdmls {
 
@@ -24,6 +26,15 @@ inline double process_cpu_seconds() noexcept {
 /// Monotonic wall-clock time [s] from an arbitrary origin.
 inline double wall_seconds() noexcept {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// The first `averages` (1 to 3) load averages of /proc/loadavg (over 1, 5 and 15 minutes),
+/// separated by spaces, or "unknown": recorded next to timings, which other load distorts.
+[[nodiscard]] inline std::string load_average(int averages = 1) {
+  std::ifstream in("/proc/loadavg");
+  std::string out, value;
+  for (int k = 0; k < averages && in >> value; ++k) out += (k > 0 ? " " : "") + value;
+  return in && !out.empty() ? out : "unknown";
 }
 
 /// Mean thread-CPU time of `work()` [s], repeated until at least `min_total` seconds have

@@ -34,7 +34,5 @@ struct LammpsCommand {
 std::string run_lammps(const std::filesystem::path& folder, const std::vector<std::pair<std::string, std::string>>& files,
                        const std::string& input, const LammpsCommand& command);
 
-/// The load average over the last minute (/proc/loadavg), or "unknown".
-[[nodiscard]] std::string load_average();
 
 }  // namespace pdmls
