@@ -28,7 +28,9 @@ REPORT_DATA :=  # data the report reads that no figure depends on (benchmark JSO
 TIMED_FIGURES :=  # figures of timing data: made in all-figures' serial pass, alone on the machine
 # The commit the results come from, "-dirty" if the sources differ from it (reports/ is left out:
 # all-figures itself rewrites the committed figures and REPORT.md while it runs).
-GIT_REV = $(shell git rev-parse --short=12 HEAD 2>/dev/null || echo unknown)$(shell git diff --quiet HEAD -- . ':(exclude)reports' 2>/dev/null || echo -dirty)
+# Scripts run by make read it as PDMLS_GIT_REV (run by hand, they fall back to git describe --dirty).
+GIT_REV := $(shell git rev-parse --short=12 HEAD 2>/dev/null || echo unknown)$(shell git diff --quiet HEAD -- . ':(exclude)reports' 2>/dev/null || echo -dirty)
+export PDMLS_GIT_REV ?= $(GIT_REV)
 include $(sort $(wildcard mk/*.mk))
 
 .PHONY: deps build test all-figures figures clean $(STUDIES) $(addsuffix -figures,$(STUDIES))
@@ -67,7 +69,7 @@ all-figures: build
 	ms=$$(( ($$(date +%s%N) - start) / 1000000 )) && \
 	total=$$(find reports/data -name '*.csv' -o -name '*.json' | wc -l) && \
 	remade=$$(find reports/data \( -name '*.csv' -o -name '*.json' \) -newer $(BUILD)/all_figures.start | wc -l) && \
-	echo "seconds=$$((ms / 1000)).$$(printf %03d $$((ms % 1000))) remade=$$remade total=$$total date=$$(date -u +%FT%TZ) load=$$(cut -d' ' -f1-3 /proc/loadavg | tr ' ' /) git=$(GIT_REV)" > $(TIMING) && \
+	echo "seconds=$$((ms / 1000)).$$(printf %03d $$((ms % 1000))) remade=$$remade total=$$total date=$$(date -u +%FT%TZ) load=$$(cut -d' ' -f1-3 /proc/loadavg | tr ' ' /) git=$(PDMLS_GIT_REV)" > $(TIMING) && \
 	if [ "$$remade" = "$$total" ]; then cp $(TIMING) reports/data/all_figures_full_seconds.txt; fi && \
 	cat $(TIMING) && $(PY) reports/make_report.py --out reports/REPORT.md
 

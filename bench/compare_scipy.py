@@ -206,8 +206,8 @@ def main():
 
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
-    git = subprocess.run(["git", "-C", str(ROOT), "describe", "--always", "--dirty"], capture_output=True,
-                         text=True).stdout.strip()
+    git = os.environ.get("PDMLS_GIT_REV") or subprocess.run(
+        ["git", "-C", str(ROOT), "describe", "--always", "--dirty"], capture_output=True, text=True).stdout.strip()
     load = " ".join(pathlib.Path("/proc/loadavg").read_text().split()[:3])
     lines = [f"# study=compare_scipy git={git} scipy={scipy.__version__} numpy={np.__version__} threads=1 "
              f"repeat={a.repeat}",

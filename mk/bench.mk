@@ -11,7 +11,7 @@ REPORT_DATA += $(BENCH_JSON) $(SCIPY_CSV)
 $(BENCH_JSON): $(BIN)/pdmls_bench
 	@mkdir -p $(@D)
 	$(BIN)/pdmls_bench --benchmark_min_time=0.2 --benchmark_out_format=json --benchmark_out=$@.tmp \
-	  --benchmark_context=git=$(GIT_REV),omp_wait_policy=$$OMP_WAIT_POLICY && mv $@.tmp $@
+	  --benchmark_context=git=$(PDMLS_GIT_REV),omp_wait_policy=$$OMP_WAIT_POLICY && mv $@.tmp $@
 
 $(SCIPY_CSV): bench/compare_scipy.py $(BIN)/pdmls-fit $(BIN)/rod_vibration
 	$(PY) bench/compare_scipy.py --out $(SCIPY_DATA)
