@@ -12,6 +12,7 @@ import csv
 import datetime
 import importlib.util
 import io
+import os
 import pathlib
 import subprocess
 
@@ -122,7 +123,7 @@ def toolchain():
         ("LAMMPS", debian_version("lammps")),
         ("gnuplot", version(["gnuplot", "--version"])),
         ("numpy / scipy", f"{debian_version('python3-numpy')} / {debian_version('python3-scipy')}"),
-        ("git revision", version(["git", "-C", str(ROOT), "describe", "--always", "--dirty"])),
+        ("git revision", os.environ.get("PDMLS_GIT_REV") or version(["git", "-C", str(ROOT), "describe", "--always", "--dirty"])),
     ]
     return Context.markdown_table(["component", "version"], rows)
 
