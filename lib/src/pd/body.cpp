@@ -45,14 +45,15 @@ Components<Dim> components(const Vec<Dim>& v) {
 
 // Force density on i from one pair: the bond k (1 - L/r) y (if intact) plus, with Contact, the
 // contact spring kc (1 - d/r) y when r < d (d = min(0.9 L, contact_cap)); xi is the reference bond,
-// eta the relative displacement, y = xi + eta. In 1D the bond term is k (y - L sign y): no root,
+// len = |xi| (the caller's length_ or norm_of(xi), bit for bit the same), eta the relative
+// displacement, y = xi + eta. In 1D the bond term is k (y - L sign y): no root,
 // no division. The one formula of both kernels (blocks and single points).
 template <int Dim, bool Contact>
-[[gnu::always_inline]] inline Components<Dim> pair_force(const Components<Dim>& xi, const Components<Dim>& eta,
-                                                         double k, bool intact, double kc, double contact_cap) {
+[[gnu::always_inline]] inline Components<Dim> pair_force(const Components<Dim>& xi, double len,
+                                                         const Components<Dim>& eta, double k, bool intact,
+                                                         double kc, double contact_cap) {
   Components<Dim> y, force;
   for (int d = 0; d < Dim; ++d) y[d] = xi[d] + eta[d];
-  const double len = norm_of<Dim>(xi);
   if constexpr (Dim == 1) {
     double t = intact ? k * (y[0] - std::copysign(len, y[0])) : 0.0;
     if constexpr (Contact) {
@@ -174,7 +175,10 @@ void Body<Dim>::build_blocks() {
         const std::int64_t m = offset_[shifted + 1] - offset_[shifted];
         for (std::int64_t t = 0; t < m; ++t) {
           block_offset_.push_back(neighbour_[offset_[shifted] + t] - shifted);
-          for (int l = 0; l < kLanes; ++l) block_stiffness_.push_back(stiffness_[offset_[shifted + l] + t]);
+          for (int l = 0; l < kLanes; ++l) {
+            block_stiffness_.push_back(stiffness_[offset_[shifted + l] + t]);
+            if constexpr (kStaged) block_length_.push_back(length_[offset_[shifted + l] + t]);
+          }
         }
         block_bond_begin_.push_back(static_cast<std::int64_t>(block_offset_.size()));
       }
@@ -239,9 +243,23 @@ void Body<Dim>::block_forces(std::size_t q, const double* u, double* f) const {
   const double* __restrict x = coords_.data();
   const double cap = 1.35 * spacing_;
   double acc[Dim][kLanes] = {};
+  // kStaged (2D): the lanes' displacements are first copied by axis (ui[d][l] = u_d of point
+  // i0 + l, and per bond uj the same for the neighbours) and |xi| is read from block_length_.
+  // Reading the interleaved DOFs inside the lane loop, GCC 12 vectorises 2D with element-wise
+  // gathers (1.8 instead of 0.9 ns per bond, BM_Forces2D); in 1D and 3D the direct reads and the
+  // recomputed |xi| are as fast or faster. The values are the same either way (|xi| is length_
+  // bit for bit), so the forces do not depend on the path.
+  alignas(64) double ui[Dim][kLanes], uj[Dim][kLanes];
+  if constexpr (kStaged)
+    for (int l = 0; l < kLanes; ++l)
+      for (int d = 0; d < Dim; ++d) ui[d][l] = u[Dim * (i0 + l) + d];
   for (std::int64_t t = block_bond_begin_[q]; t < block_bond_begin_[q + 1]; ++t) {
     const int j0 = i0 + block_offset_[t];
     const double* __restrict k = block_stiffness_.data() + kLanes * t;
+    const double* __restrict len = kStaged ? block_length_.data() + kLanes * t : nullptr;
+    if constexpr (kStaged)
+      for (int l = 0; l < kLanes; ++l)
+        for (int d = 0; d < Dim; ++d) uj[d][l] = u[Dim * (j0 + l) + d];
     // GCC vectorises this lane loop only without `omp simd` (whose per-lane arrays defeat it);
     // ivdep states that the lanes are independent.
 #pragma GCC ivdep
@@ -249,12 +267,13 @@ void Body<Dim>::block_forces(std::size_t q, const double* u, double* f) const {
       Components<Dim> xi, eta;
       for (int d = 0; d < Dim; ++d) {
         xi[d] = x[d * n + j0 + l] - x[d * n + i0 + l];
-        eta[d] = u[Dim * (j0 + l) + d] - u[Dim * (i0 + l) + d];
+        eta[d] = kStaged ? uj[d][l] - ui[d][l] : u[Dim * (j0 + l) + d] - u[Dim * (i0 + l) + d];
       }
       bool intact = true;
       if constexpr (Breakable) intact = block_intact_[kLanes * t + l] != 0;
       const double kc = Contact ? contact_factor_ * vol[j0 + l] : 0.0;
-      const Components<Dim> fb = pair_force<Dim, Contact>(xi, eta, k[l], intact, kc, cap);
+      const Components<Dim> fb = pair_force<Dim, Contact>(xi, kStaged ? len[l] : norm_of<Dim>(xi), eta, k[l], intact,
+                                                          kc, cap);
       for (int d = 0; d < Dim; ++d) acc[d][l] += fb[d];
     }
   }
@@ -279,7 +298,7 @@ void Body<Dim>::point_forces(int i, const double* u, double* f) const {
       }
       const bool intact = !Breakable || intact_[b] != 0;
       const double kc = Contact ? contact_factor_ * volumes_[j] : 0.0;
-      const Components<Dim> fb = pair_force<Dim, Contact>(xi, eta, stiffness_[b], intact, kc, cap);
+      const Components<Dim> fb = pair_force<Dim, Contact>(xi, length_[b], eta, stiffness_[b], intact, kc, cap);
       for (int d = 0; d < Dim; ++d) acc[d] += fb[d];
     }
     for (int d = 0; d < Dim; ++d) acc[d] += body_force_[Dim * i + d];

@@ -149,6 +149,8 @@ class Body {
  private:
   /// Points computed together by the block kernel (one SIMD lane each).
   static constexpr int kLanes = 8;
+  /// 2D blocks stage their displacements by axis and stream |xi| (see block_forces).
+  static constexpr bool kStaged = Dim == 2;
   /// kLanes consecutive points first .. first + kLanes - 1 whose bonds t have the same
   /// neighbour offset j - i; lanes below write_from overlap the previous block and are not written.
   struct PointBlock {
@@ -186,6 +188,7 @@ class Body {
   std::vector<std::int64_t> block_bond_begin_;     ///< block q's bonds: [begin[q], begin[q + 1])
   std::vector<int> block_offset_;                  ///< j - i of a block's bond t (all lanes)
   std::vector<double> block_stiffness_;            ///< k of bond t, lane l at kLanes t + l
+  std::vector<double> block_length_;               ///< |xi| of bond t, lane l at kLanes t + l (kStaged only)
   std::vector<std::uint8_t> block_intact_;         ///< same layout, only when breakable
   std::vector<int> single_points_;                 ///< points in no block, summed one by one
 };
