@@ -8,9 +8,13 @@ SCIPY_DATA  := reports/data/compare_scipy
 SCIPY_CSV   := $(SCIPY_DATA)/results.csv
 REPORT_DATA += $(BENCH_JSON) $(SCIPY_CSV)
 
+# Three repetitions of every benchmark in random order: a slow spell of the shared machine then
+# hits one repetition of a benchmark, not all; the report takes each benchmark's best repetition.
+BENCH_FLAGS := --benchmark_min_time=0.05 --benchmark_repetitions=3 --benchmark_enable_random_interleaving=true
+
 $(BENCH_JSON): $(BIN)/pdmls_bench
 	@mkdir -p $(@D)
-	$(BIN)/pdmls_bench --benchmark_min_time=0.2 --benchmark_out_format=json --benchmark_out=$@.tmp \
+	$(BIN)/pdmls_bench $(BENCH_FLAGS) --benchmark_out_format=json --benchmark_out=$@.tmp \
 	  --benchmark_context=git=$(PDMLS_GIT_REV),omp_wait_policy=$$OMP_WAIT_POLICY && mv $@.tmp $@
 
 $(SCIPY_CSV): bench/compare_scipy.py $(BIN)/pdmls-fit $(BIN)/rod_vibration

@@ -24,7 +24,11 @@ def section(ctx):
     path = ctx.data / "bench" / "pdmls_bench.json"
     doc = json.loads(path.read_text())
     c = doc["context"]
-    runs = {b["name"]: b for b in doc["benchmarks"] if b.get("run_type") == "iteration"}
+    runs = {}  # each benchmark's best (smallest wall time) repetition
+    for b in doc["benchmarks"]:
+        if b.get("run_type") == "iteration" and (b["name"] not in runs or b["real_time"] < runs[b["name"]]["real_time"]):
+            runs[b["name"]] = b
+    repetitions = max((b.get("repetitions", 1) for b in doc["benchmarks"]), default=1)
     bigo = {b["name"]: b for b in doc["benchmarks"] if b.get("aggregate_name") == "BigO"}
 
     rod = runs["BM_RodSolve/real_time"]
@@ -102,8 +106,11 @@ def section(ctx):
     load = ", ".join(f"{x:.2f}" for x in c.get("load_avg", []))
     return f"""## Benchmarks (Google Benchmark, issue 7)
 
-Command: `make bench` = `OMP_WAIT_POLICY=passive build/bin/pdmls_bench --benchmark_min_time=0.2
---benchmark_out_format=json --benchmark_out=reports/data/bench/pdmls_bench.json` (suites: `bench/*.cpp`).
+Command: `make bench` = `OMP_WAIT_POLICY=passive build/bin/pdmls_bench --benchmark_min_time=0.05
+--benchmark_repetitions=3 --benchmark_enable_random_interleaving=true --benchmark_out_format=json
+--benchmark_out=reports/data/bench/pdmls_bench.json` (suites: `bench/*.cpp`). Every number below is a
+benchmark's best of its {repetitions} repetitions, run in random order (what the code does when the shared
+machine leaves it its core; the JSON holds every repetition).
 This run: {c.get('date', '?')}, git {c.get('git', '?')}, {c.get('num_cpus', '?')} CPUs at {c.get('mhz_per_cpu', '?')} MHz,
 **load average {load}** (1, 5, 15 min: other jobs shared the cores, so wall times are upper bounds; the
 CPU time of the benchmark thread is given next to them), OpenMP wait policy {c.get('omp_wait_policy', '?')}.
