@@ -5,6 +5,7 @@
 #   make all-figures  build, run every study, draw every figure, regenerate reports/REPORT.md
 #   make <study>      one study and its figures (e.g. make rod_vibration)
 #   make bench        the Google Benchmark suites (JSON under reports/data/bench/)
+#   make reference-data  rebuild the SUNDIALS CVODE references in reference/data/ (about 2.5 min)
 #   make clean        remove build/ and the generated data under reports/data/
 
 BUILD ?= build

@@ -21,7 +21,7 @@ FIGURES  += $(LC_FIGS)
 $(LC_RUN_CSV): $(LC_DATA)/%/summary.csv: $(BIN)/lammps_compare $(LC_SCENE)
 	$(BIN)/lammps_compare --config $(LC_SCENE) $(LC_ARGS_$*) --out $(LC_DATA)/$*
 
-# Side by side on this machine: a few minutes (LAMMPS serial and mpirun -np 2, pdmls 1 and 2 threads).
+# Side by side on this machine, about 80 s (LAMMPS serial and mpirun -np 2, pdmls 1 and 2 threads).
 $(LC_DATA)/speed.csv: $(BIN)/lammps_compare bench/lammps_speed.py
 	$(PY) bench/lammps_speed.py --out $@
 
