@@ -2,26 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include "input_error.hpp"
 #include "pdmls/core/error.hpp"
 #include "pdmls/io/csv_reader.hpp"
 
 namespace pdmls {
 namespace {
 
-// The message of the input error `parse` (or a later call) throws; fails the test otherwise.
-template <class F>
-std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::input) << e.what();
-    return e.what();
-  }
-  ADD_FAILURE() << "no error thrown";
-  return {};
-}
-
-#define EXPECT_HAS(message, part) EXPECT_NE((message).find(part), std::string::npos) << (message)
+using test::input_error;
 
 TEST(CsvFile, ReadsColumnsByNameSkippingCommentsAndBlankLines) {
   const auto f = CsvFile::parse(

@@ -2,25 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include "input_error.hpp"
 #include "pdmls/core/error.hpp"
 #include "pdmls/io/lammps_dump.hpp"
 
 namespace pdmls {
 namespace {
 
-template <class F>
-std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::input) << e.what();
-    return e.what();
-  }
-  ADD_FAILURE() << "no error thrown";
-  return {};
-}
-
-#define EXPECT_HAS(message, part) EXPECT_NE((message).find(part), std::string::npos) << (message)
+using test::input_error;
 
 // One timestep as LAMMPS writes it (note the trailing blank after each atom line).
 std::string frame(long step, const std::string& atoms, int count = 3, const std::string& columns = "id type x y z c_d[1]") {
