@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "pdmls/core/error.hpp"
@@ -242,7 +243,13 @@ void Body<Dim>::block_forces(std::size_t q, const double* u, double* f) const {
   const double* __restrict vol = volumes_.data();
   const double* __restrict x = coords_.data();
   const double cap = 1.35 * spacing_;
-  double acc[Dim][kLanes] = {};
+  // The lane sums live in registers as GCC/Clang vectors (one add per axis and bond, in the same
+  // order as acc[d][l] += term would): a plain array acc[Dim][kLanes] stays in memory, and each
+  // bond's add then waits on the previous bond's store (BM_Forces2D 1.13 to 1.26x slower, A/B in
+  // one run). The arithmetic, hence every bit of the result, is unchanged.
+  using LaneVec = double __attribute__((vector_size(sizeof(double) * kLanes)));
+  LaneVec sum[Dim];
+  for (int d = 0; d < Dim; ++d) sum[d] = LaneVec{};
   // kStaged (2D): the lanes' displacements are first copied by axis (ui[d][l] = u_d of point
   // i0 + l, and per bond uj the same for the neighbours) and |xi| is read from block_length_.
   // Reading the interleaved DOFs inside the lane loop, GCC 12 vectorises 2D with element-wise
@@ -262,6 +269,7 @@ void Body<Dim>::block_forces(std::size_t q, const double* u, double* f) const {
         for (int d = 0; d < Dim; ++d) uj[d][l] = u[Dim * (j0 + l) + d];
     // GCC vectorises this lane loop only without `omp simd` (whose per-lane arrays defeat it);
     // ivdep states that the lanes are independent.
+    alignas(64) double term[Dim][kLanes];
 #pragma GCC ivdep
     for (int l = 0; l < kLanes; ++l) {
       Components<Dim> xi, eta;
@@ -274,9 +282,16 @@ void Body<Dim>::block_forces(std::size_t q, const double* u, double* f) const {
       const double kc = Contact ? contact_factor_ * vol[j0 + l] : 0.0;
       const Components<Dim> fb = pair_force<Dim, Contact>(xi, kStaged ? len[l] : norm_of<Dim>(xi), eta, k[l], intact,
                                                           kc, cap);
-      for (int d = 0; d < Dim; ++d) acc[d][l] += fb[d];
+      for (int d = 0; d < Dim; ++d) term[d][l] = fb[d];
+    }
+    for (int d = 0; d < Dim; ++d) {
+      LaneVec v;
+      std::memcpy(&v, term[d], sizeof v);
+      sum[d] += v;
     }
   }
+  alignas(64) double acc[Dim][kLanes];
+  for (int d = 0; d < Dim; ++d) std::memcpy(acc[d], &sum[d], sizeof sum[d]);
   for (int l = blocks_[q].write_from; l < kLanes; ++l) {
     const int i = i0 + l;
     for (int d = 0; d < Dim; ++d) f[Dim * i + d] = is_fixed(i) ? 0.0 : acc[d][l] + body_force_[Dim * i + d];
