@@ -25,8 +25,12 @@ def section(ctx):
     doc = json.loads(path.read_text())
     c = doc["context"]
     runs = {}  # each benchmark's best (smallest wall time) repetition
+    every = {}  # and all its repetitions' wall times
     for b in doc["benchmarks"]:
-        if b.get("run_type") == "iteration" and (b["name"] not in runs or b["real_time"] < runs[b["name"]]["real_time"]):
+        if b.get("run_type") != "iteration":
+            continue
+        every.setdefault(b["name"], []).append(b["real_time"])
+        if b["name"] not in runs or b["real_time"] < runs[b["name"]]["real_time"]:
             runs[b["name"]] = b
     repetitions = max((b.get("repetitions", 1) for b in doc["benchmarks"]), default=1)
     bigo = {b["name"]: b for b in doc["benchmarks"] if b.get("aggregate_name") == "BigO"}
@@ -59,20 +63,28 @@ def section(ctx):
         ("2D force evaluation (plate, 100 x 50, 134636 bonds, one thread)", "<= 1 ns per bond",
          f"{ns_2d:.2f} ns per ordered bond (CPU {ns_2d_cpu:.2f} ns)", 1.0 / ns_2d, "BM_Forces2D/points_y:50"),
     ]
-    rows = [(t, goal, measured, f"{ratio:.3g}", verdict(ratio), f"`{name}`") for t, goal, measured, ratio, name in targets]
+    def spread(name):
+        """The target benchmark's repetitions: worst / median wall time over the best, e.g. 1.04 / 1.21."""
+        key = next(k for k in every if k.startswith(name + "/") or k == name)
+        t = sorted(every[key])
+        return f"{t[len(t) // 2] / t[0]:.2f} / {t[-1] / t[0]:.2f}"
+
+    rows = [(t, goal, measured, f"{ratio:.3g}", verdict(ratio), spread(name), f"`{name}`")
+            for t, goal, measured, ratio, name in targets]
     rows.append(("the paper's LS for one point (25001 steps) vs its 1.109 s", "(no target)",
-                 f"{1e6 * _seconds(ls):.1f} us: {PAPER_LS_S / _seconds(ls):.3g}x faster", "", "", "`BM_LsProbeHistory`"))
+                 f"{1e6 * _seconds(ls):.1f} us: {PAPER_LS_S / _seconds(ls):.3g}x faster", "", "", "",
+                 "`BM_LsProbeHistory`"))
     bar3d = runs.get("BM_Forces3DBar/nx:100/ny:10/contact:0/real_time")
     if lammps and bar3d:
         ns3 = 1e9 / bar3d["items_per_second"]
         rows.append(("3D forces on LAMMPS's bar (100 x 10 x 10, one thread) vs LAMMPS peri/pmb serial", "for scale",
                      f"pdmls {ns3:.2f} ns per ordered bond here, LAMMPS {lammps:.2f} ns (best run of "
-                     f"bench/lammps_speed.py, another process at another moment): {lammps / ns3:.3g}x", "", "",
+                     f"bench/lammps_speed.py, another process at another moment): {lammps / ns3:.3g}x", "", "", "",
                      "`BM_Forces3DBar`, `reports/data/lammps_compare/speed.csv`"))
     else:
         rows.append(("LAMMPS peri/pmb per ordered bond", "for scale",
                      f"13-15 ns quoted by issue 7 (not measured in this run): {13 / ns_2d:.3g}-{15 / ns_2d:.3g}x "
-                     "pdmls's 2D cost", "", "", "issue 7"))
+                     "pdmls's 2D cost", "", "", "", "issue 7"))
 
     speedups = []
     for one, two, label in (
@@ -120,7 +132,12 @@ this one run; a target's "single core" is one OpenMP thread.
 
 ### Targets
 
-{ctx.markdown_table(["target", "goal", "measured", "ratio", "verdict", "benchmark"], rows)}
+{ctx.markdown_table(["target", "goal", "measured", "ratio", "verdict", "median / worst repetition over the best",
+                      "benchmark"], rows)}
+
+The second-to-last column shows how far the other repetitions of the same benchmark fell behind its best
+one in this run. A slow spell of the shared machine that lasts the whole run slows every repetition
+alike and does not show there.
 
 ### Two OpenMP threads
 
