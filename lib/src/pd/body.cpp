@@ -303,18 +303,31 @@ template <bool Breakable, bool Contact>
 void Body<Dim>::point_forces(int i, const double* u, double* f) const {
   Components<Dim> acc{};
   if (!is_fixed(i)) {
+    const std::size_t n = points_.size();
+    const double* __restrict x = coords_.data();
+    const int* __restrict nb = neighbour_.data();
     const double cap = 1.35 * spacing_;
-    for (std::int64_t b = offset_[i]; b < offset_[i + 1]; ++b) {
-      const int j = neighbour_[b];
-      Components<Dim> xi, eta;
-      for (int d = 0; d < Dim; ++d) {
-        xi[d] = points_[j][d] - points_[i][d];
-        eta[d] = u[Dim * j + d] - u[Dim * i + d];
+    // kLanes bonds at a time: their terms in one vector loop (gathering the neighbours' data),
+    // then added to the sums one by one in bond order, as a scalar loop would.
+    for (std::int64_t b0 = offset_[i]; b0 < offset_[i + 1]; b0 += kLanes) {
+      const int m = static_cast<int>(std::min<std::int64_t>(kLanes, offset_[i + 1] - b0));
+      alignas(64) double term[Dim][kLanes];
+#pragma GCC ivdep
+      for (int l = 0; l < m; ++l) {
+        const std::int64_t b = b0 + l;
+        const int j = nb[b];
+        Components<Dim> xi, eta;
+        for (int d = 0; d < Dim; ++d) {
+          xi[d] = x[d * n + j] - x[d * n + i];
+          eta[d] = u[Dim * j + d] - u[Dim * i + d];
+        }
+        const bool intact = !Breakable || intact_[b] != 0;
+        const double kc = Contact ? contact_factor_ * volumes_[j] : 0.0;
+        const Components<Dim> fb = pair_force<Dim, Contact>(xi, length_[b], eta, stiffness_[b], intact, kc, cap);
+        for (int d = 0; d < Dim; ++d) term[d][l] = fb[d];
       }
-      const bool intact = !Breakable || intact_[b] != 0;
-      const double kc = Contact ? contact_factor_ * volumes_[j] : 0.0;
-      const Components<Dim> fb = pair_force<Dim, Contact>(xi, length_[b], eta, stiffness_[b], intact, kc, cap);
-      for (int d = 0; d < Dim; ++d) acc[d] += fb[d];
+      for (int l = 0; l < m; ++l)
+        for (int d = 0; d < Dim; ++d) acc[d] += term[d][l];
     }
     for (int d = 0; d < Dim; ++d) acc[d] += body_force_[Dim * i + d];
   }
