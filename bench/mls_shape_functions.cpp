@@ -21,6 +21,7 @@
 #include "pdmls/geometry/lattice.hpp"
 #include "pdmls/scenes/plate.hpp"
 #include "pdmls/scenes/rod.hpp"
+#include "targets.hpp"
 
 namespace {
 
@@ -101,7 +102,7 @@ void BM_MlsProbeHistory(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * kHistorySteps);
 }
-BENCHMARK(BM_MlsProbeHistory)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MlsProbeHistory)->Unit(benchmark::kMicrosecond)->Repetitions(kTargetRepetitions);
 
 // The same with the paper's LS (quadratic, normal equations on raw monomials, the window of the
 // nodes within R = delta of the probe; rod_vibration's default).
@@ -154,7 +155,8 @@ void BM_ReconstructPlate(benchmark::State& state) {
   state.counters["rms_err"] = ok > 0 ? std::sqrt(sum / static_cast<double>(ok)) : 0.0;  // over the ok queries
   state.counters["not_ok"] = static_cast<double>(static_cast<long>(queries.size()) - ok);
 }
-BENCHMARK(BM_ReconstructPlate)->ArgNames({"degree"})->DenseRange(1, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ReconstructPlate)->ArgNames({"degree"})->DenseRange(1, 3)->Unit(benchmark::kMillisecond)->UseRealTime()
+    ->Repetitions(kTargetRepetitions);
 
 // Global LS over all 1000 rod nodes (paper Eqs. 13-17; the QR solver on the mapped Legendre
 // basis): building the fit (the m x N solution operator), per degree.

@@ -23,6 +23,7 @@
 #include "pdmls/scenes/rod.hpp"
 #include "pdmls/time/adaptive_dynamic_relaxation.hpp"
 #include "pdmls/time/explicit_dynamics.hpp"
+#include "targets.hpp"
 
 namespace {
 
@@ -75,7 +76,7 @@ BENCHMARK(BM_Forces1D)->ArgNames({"points", "threads"})->ArgsProduct({{1000, 100
 BENCHMARK(BM_Forces1D)->Name("BM_Forces1D_2threads")->ArgNames({"points", "threads"})
     ->ArgsProduct({{100000, 1000000}, {2}})->UseRealTime();
 BENCHMARK(BM_Forces2D)->ArgNames({"points_y", "threads"})->ArgsProduct({{25, 50, 100, 200}, {1}})
-    ->Complexity(benchmark::oN)->UseRealTime();
+    ->Complexity(benchmark::oN)->UseRealTime()->Repetitions(kTargetRepetitions);
 BENCHMARK(BM_Forces2D)->Name("BM_Forces2D_2threads")->ArgNames({"points_y", "threads"})
     ->ArgsProduct({{50, 200}, {2}})->UseRealTime();
 
@@ -114,7 +115,7 @@ void BM_RodSolve(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * evaluations);
   state.counters["bond_evaluations"] = static_cast<double>(evaluations);
 }
-BENCHMARK(BM_RodSolve)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RodSolve)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(kTargetRepetitions);
 
 // ADR steps on the paper's plate (100 x 50 points): 100 steps per iteration from u = 0
 // (101 force evaluations and the damping sums), on 1 and 2 threads.

@@ -1,6 +1,7 @@
 """REPORT.md section for the Google Benchmark suites (issue 7): targets as ratios from one run,
 the 2-thread speedups, the fitted growth of the force loop, and every benchmark."""
 import json
+import re
 
 UNIT = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
 PAPER_MLS_S, PAPER_LS_S = 1.136, 1.109  # the paper's timings "for one point" (i7-7700HQ)
@@ -24,16 +25,19 @@ def section(ctx):
     path = ctx.data / "bench" / "pdmls_bench.json"
     doc = json.loads(path.read_text())
     c = doc["context"]
+    def name_of(b):  # without the "/repeats:5" of the benchmarks with their own repetition count
+        return re.sub(r"/repeats:\d+", "", b["name"])
+
     runs = {}  # each benchmark's best (smallest wall time) repetition
     every = {}  # and all its repetitions' wall times
     for b in doc["benchmarks"]:
         if b.get("run_type") != "iteration":
             continue
-        every.setdefault(b["name"], []).append(b["real_time"])
-        if b["name"] not in runs or b["real_time"] < runs[b["name"]]["real_time"]:
-            runs[b["name"]] = b
-    repetitions = max((b.get("repetitions", 1) for b in doc["benchmarks"]), default=1)
-    bigo = {b["name"]: b for b in doc["benchmarks"] if b.get("aggregate_name") == "BigO"}
+        every.setdefault(name_of(b), []).append(b["real_time"])
+        if name_of(b) not in runs or b["real_time"] < runs[name_of(b)]["real_time"]:
+            runs[name_of(b)] = b
+    repetitions = sorted({len(t) for t in every.values()})
+    bigo = {name_of(b): b for b in doc["benchmarks"] if b.get("aggregate_name") == "BigO"}
 
     rod = runs["BM_RodSolve/real_time"]
     rod_s, rod_cpu = _seconds(rod), _seconds(rod, "cpu_time")
@@ -116,13 +120,16 @@ def section(ctx):
                       b["iterations"], f"{b['items_per_second']:.4g}" if "items_per_second" in b else "", counters))
 
     load = ", ".join(f"{x:.2f}" for x in c.get("load_avg", []))
+    counts = " or ".join(str(r) for r in repetitions)
+    if len(repetitions) > 1:
+        counts += f" ({repetitions[-1]} for the four targets below, `bench/targets.hpp`)"
     return f"""## Benchmarks (Google Benchmark, issue 7)
 
 Command: `make bench` = `OMP_WAIT_POLICY=passive build/bin/pdmls_bench --benchmark_min_time=0.05
 --benchmark_repetitions=3 --benchmark_enable_random_interleaving=true --benchmark_out_format=json
 --benchmark_out=reports/data/bench/pdmls_bench.json` (suites: `bench/*.cpp`). Every number below is a
-benchmark's best of its {repetitions} repetitions, run in random order (what the code does when the shared
-machine leaves it its core; the JSON holds every repetition).
+benchmark's best of its {counts} repetitions, run in random order (what the code
+does when the shared machine leaves it its core; the JSON holds every repetition).
 This run: {c.get('date', '?')}, git {c.get('git', '?')}, {c.get('num_cpus', '?')} CPUs at {c.get('mhz_per_cpu', '?')} MHz,
 **load average {load}** (1, 5, 15 min: other jobs shared the cores, so wall times are upper bounds; the
 CPU time of the benchmark thread is given next to them), OpenMP wait policy {c.get('omp_wait_policy', '?')}.
