@@ -25,6 +25,7 @@ def section(ctx):
     path = ctx.data / "bench" / "pdmls_bench.json"
     doc = json.loads(path.read_text())
     c = doc["context"]
+
     def name_of(b):  # without the "/repeats:5" of the benchmarks with their own repetition count
         return re.sub(r"/repeats:\d+", "", b["name"])
 
@@ -68,7 +69,7 @@ def section(ctx):
          f"{ns_2d:.2f} ns per ordered bond (CPU {ns_2d_cpu:.2f} ns)", 1.0 / ns_2d, "BM_Forces2D/points_y:50"),
     ]
     def spread(name):
-        """The target benchmark's repetitions: worst / median wall time over the best, e.g. 1.04 / 1.21."""
+        """The target benchmark's repetitions: median / worst wall time over the best, e.g. 1.04 / 1.21."""
         key = next(k for k in every if k.startswith(name + "/") or k == name)
         t = sorted(every[key])
         return f"{t[len(t) // 2] / t[0]:.2f} / {t[-1] / t[0]:.2f}"
